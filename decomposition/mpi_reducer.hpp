@@ -1,0 +1,42 @@
+#pragma once
+// Reductions over the ranks of an MPI communicator.
+
+#include "engine/core/comm.hpp"
+
+#include <mpi.h>
+
+namespace ballast::mpi {
+
+/// Reducer over an MPI communicator. Sums are done with MPI_Allreduce; for bit-reproducible
+/// results at a fixed rank count the reduction order of Open MPI's default algorithm is fixed.
+class MpiReducer final : public Reducer {
+ public:
+  explicit MpiReducer(MPI_Comm comm = MPI_COMM_WORLD);
+  [[nodiscard]] int rank() const override { return rank_; }
+  [[nodiscard]] int size() const override { return size_; }
+  void sum(std::span<double> values) const override;
+  void sum(std::span<std::int64_t> values) const override;
+  void max(std::span<double> values) const override;
+  void min(std::span<double> values) const override;
+  [[nodiscard]] bool any(bool flag) const override;
+  using Reducer::max;
+  using Reducer::min;
+  using Reducer::sum;
+  [[nodiscard]] MPI_Comm comm() const { return comm_; }
+
+ private:
+  MPI_Comm comm_;
+  int rank_ = 0;
+  int size_ = 1;
+};
+
+/// Initialises MPI for the lifetime of the object (finalises on destruction).
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+}  // namespace ballast::mpi

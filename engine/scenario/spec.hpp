@@ -1,0 +1,265 @@
+#pragma once
+// Typed, validated description of a scenario: what the YAML schema parses into (io/) and what the
+// builder turns into a running System (engine/scenario/builder). No YAML here.
+//
+// Every number is SI. Angles are radians here; the YAML schema names the keys that take degrees.
+
+#include "engine/core/types.hpp"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace ballast::spec {
+
+/// A named material (spheres and walls both refer to materials).
+struct Material {
+  std::string name;
+  double density = 0.0;  ///< kg/m^3; 0 for wall-only materials
+};
+
+/// Linear (PFC) contact law between two materials.
+/// Stiffness is set either directly (kn, ks) or by the deformability method (emod, kratio):
+/// kn = pi rmin^2 E* / L with L = R1 + R2 (L = R against a wall), ks = kn / kratio.
+struct Contact {
+  std::string material_a, material_b;
+  std::optional<double> kn;    ///< normal stiffness, N/m
+  std::optional<double> ks;    ///< shear stiffness, N/m (default kn / kratio)
+  std::optional<double> emod;  ///< effective modulus E*, Pa
+  double kratio = 1.0;         ///< kn / ks
+  double damping_normal = 0.0;  ///< normal dashpot, fraction of critical damping
+  double damping_shear = 0.0;   ///< shear dashpot, fraction of critical damping
+  double gamma_normal = 0.0;    ///< normal dashpot as damping rate per effective mass, 1/s
+  double gamma_shear = 0.0;     ///< shear dashpot as damping rate per effective mass, 1/s
+  double friction = 0.0;        ///< Coulomb coefficient mu
+  bool no_tension = false;      ///< clamp the total normal force at zero (PFC dp_mode 1)
+};
+
+/// Linear parallel bond (Potyondy & Cundall 2004, PFC5 form) between two materials.
+struct Bond {
+  std::string material_a, material_b;
+  double gap = 0.0;                ///< install between spheres whose surface gap <= gap, m
+  double radius_multiplier = 1.0;  ///< lambda: rbar = lambda min(R1, R2)
+  std::optional<double> kn;        ///< normal stiffness per area, Pa/m
+  std::optional<double> ks;        ///< shear stiffness per area, Pa/m
+  std::optional<double> emod;      ///< bond effective modulus E*_bar, Pa: kbar_n = E*_bar / L
+  double kratio = 1.0;             ///< kbar_n / kbar_s
+  double tensile_strength = 0.0;   ///< sigma_c, Pa
+  double cohesion = 0.0;           ///< c, Pa
+  double friction_angle = 0.0;     ///< phi, rad
+  double moment_factor = 1.0;      ///< beta
+  bool same_body_only = true;      ///< bond only spheres of the same body (cluster)
+};
+
+/// Fixity and initial motion applied to the spheres of a source.
+struct SphereState {
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  std::uint8_t fixity = 0;  ///< FixityBits
+};
+
+/// One sphere given by hand.
+struct ExplicitSphere {
+  Vec3 position = Vec3::Zero();
+  double radius = 0.0;
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  BodyId body = -1;
+  std::uint8_t fixity = 0;
+};
+
+/// Spheres listed explicitly.
+struct ExplicitSource {
+  std::vector<ExplicitSphere> spheres;
+};
+
+/// A regular lattice of equal spheres filling a box.
+struct LatticeSource {
+  enum class Kind { cubic, hexagonal };
+  Kind kind = Kind::cubic;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  double radius = 0.0;
+  double spacing = 0.0;  ///< centre distance; 0 means 2 * radius
+};
+
+/// One point of a particle size distribution: sieve size and percent passing.
+struct SievePoint {
+  double size = 0.0;            ///< diameter, m
+  double percent_passing = 0.0;  ///< 0..100
+};
+
+/// Non-overlapping random spheres in a box, sizes from a distribution, to a target porosity or
+/// count. Placement is random sequential addition with a seeded generator.
+struct RandomSource {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  double radius_min = 0.0, radius_max = 0.0;  ///< uniform in radius if no PSD is given
+  std::vector<SievePoint> psd;                ///< by mass, linear between points
+  std::optional<double> porosity;             ///< target porosity of the box
+  std::optional<std::int64_t> count;          ///< or a number of spheres
+  std::int64_t max_attempts = 1000000;
+};
+
+/// Spheres from a LAMMPS data file (atom_style sphere): diameter, density and position per atom.
+struct LammpsDataSource {
+  std::string file;
+  /// LAMMPS atom type -> material name; every type in the file must be mapped.
+  std::vector<std::pair<int, std::string>> type_material;
+  /// LAMMPS atom types whose spheres are frozen (all degrees of freedom fixed).
+  std::vector<int> frozen_types;
+  bool read_velocities = true;
+};
+
+/// A source of spheres of one material.
+struct ParticleSource {
+  std::string material;  ///< ignored by LammpsDataSource (it maps types)
+  SphereState state;
+  std::variant<ExplicitSource, LatticeSource, RandomSource, LammpsDataSource> kind;
+};
+
+/// Infinite plane through `point`; spheres live on the side `normal` points to.
+struct PlaneGeometry {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+};
+/// Planar convex polygon, vertices in order; two-sided.
+struct PolygonGeometry {
+  std::vector<Vec3> vertices;
+};
+/// Triangle mesh from an STL file (ASCII or binary); two-sided facets.
+struct MeshGeometry {
+  std::string file;
+  double scale = 1.0;  ///< multiplies the file's coordinates (e.g. 1e-3 for mm)
+  Vec3 offset = Vec3::Zero();
+};
+/// Axis-aligned box made of six polygons (sleepers, platens); spheres contact its outside.
+struct BoxGeometry {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+};
+/// Disc of radius `radius` centred at `center` with normal `axis`.
+struct DiscGeometry {
+  Vec3 center = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  double radius = 0.0;
+};
+/// Cone surface with its apex at `apex` opening along `axis` to `radius` at `height`.
+struct ConeGeometry {
+  Vec3 apex = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  double radius = 0.0;
+  double height = 0.0;
+  bool capped = true;  ///< close the base with a disc
+};
+/// Open cylinder surface of radius `radius` from `base` along `axis` for `height`.
+struct CylinderGeometry {
+  Vec3 base = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  double radius = 0.0;
+  double height = 0.0;
+};
+
+using WallGeometry = std::variant<PlaneGeometry, PolygonGeometry, MeshGeometry, BoxGeometry,
+                                  DiscGeometry, ConeGeometry, CylinderGeometry>;
+
+/// How a wall moves.
+struct WallMotion {
+  enum class Kind { fixed, velocity, sinusoid, servo };
+  Kind kind = Kind::fixed;
+  Vec3 velocity = Vec3::Zero();  ///< velocity, and the mean velocity of a sinusoid, m/s
+  // Sinusoid: v(t) = velocity + amplitude * direction * sin(2 pi frequency (t - t0) + phase)
+  Vec3 direction = Vec3::UnitZ();
+  double amplitude = 0.0;  ///< m/s
+  double frequency = 0.0;  ///< Hz
+  double phase = 0.0;      ///< rad
+  // Servo: drive the wall along `direction` so that the contact force on it along -direction
+  // (the push of the spheres) reaches the target; target_stress uses `area`.
+  std::optional<double> target_force;   ///< N
+  std::optional<double> target_stress;  ///< Pa
+  double area = 0.0;                    ///< m^2, for stress targets and reports
+  double gain = 0.0;                    ///< m/(N s); 0 = derived from contact stiffness (PFC)
+  double max_speed = 0.0;               ///< m/s; 0 = unlimited
+  /// Time-varying target: stress(t) = target + cyclic_amplitude sin(2 pi cyclic_frequency t)
+  double cyclic_amplitude = 0.0;
+  double cyclic_frequency = 0.0;
+};
+
+/// A wall: a rigid surface that moves as prescribed.
+struct Wall {
+  std::string name;
+  std::string material;
+  WallGeometry geometry;
+  WallMotion motion;
+  double area = 0.0;  ///< m^2, for the stress the time series reports (0: force only)
+};
+
+/// Stop condition on the displacement of a wall from the start of the stage.
+struct WallTravel {
+  std::string wall;
+  double distance = 0.0;  ///< m, magnitude of displacement
+};
+
+/// One stage of a scenario: a number of steps, a settling criterion or a wall travel, with wall
+/// motions and actions applied when it starts.
+struct Stage {
+  std::string name;
+  std::optional<std::int64_t> steps;   ///< run exactly this many steps
+  std::optional<double> duration;      ///< or this much simulated time, s
+  std::optional<double> solve_ratio;   ///< or until mean unbalanced / mean contact force <= this
+  std::optional<WallTravel> travel;    ///< or until a wall has travelled this far
+  std::int64_t max_steps = 0;          ///< hard limit for the open-ended criteria (0 = none)
+  std::vector<std::pair<std::string, WallMotion>> wall_motion;  ///< set when the stage starts
+  bool install_bonds = false;          ///< install parallel bonds when the stage starts
+  bool zero_velocities = false;        ///< zero sphere velocities when the stage starts
+  std::optional<double> local_damping;  ///< overrides the global value for this stage
+  std::optional<Vec3> gravity;          ///< overrides gravity for this stage
+};
+
+/// Time-step control: the step comes from the model unless fixed.
+struct Timestep {
+  std::optional<double> fixed;   ///< s
+  double safety = 0.8;           ///< dt = safety * critical when not fixed
+  bool allow_above_critical = false;
+};
+
+/// Density (mass) scaling for quasi-static runs: inertial masses are scaled, gravity is not.
+struct MassScaling {
+  double factor = 1.0;                ///< uniform multiplier of inertial mass and inertia
+  std::optional<double> target_step;  ///< or: scale each sphere so its critical step is this, s
+};
+
+/// Output files and progress.
+struct Output {
+  std::string directory = "out";
+  std::int64_t timeseries_every = 1000;  ///< steps between time-series rows
+  bool breaks = true;                    ///< write the bond-break event log
+  double progress_seconds = 10.0;        ///< wall-clock seconds between progress lines
+};
+
+/// The whole scenario.
+struct Scenario {
+  std::string name;
+  std::string source_file;  ///< where it came from (for messages and snapshots)
+  std::string source_text;  ///< the full text it was parsed from
+  std::uint64_t seed = 1;
+
+  Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();
+  std::array<bool, 3> periodic{false, false, false};
+  Vec3 gravity = Vec3::Zero();
+  Timestep timestep;
+  MassScaling mass_scaling;
+  double local_damping = 0.0;  ///< PFC local damping coefficient alpha
+  double skin = 0.0;           ///< Verlet skin, m; 0 = 0.1 * smallest diameter
+
+  std::vector<Material> materials;
+  std::vector<Contact> contacts;
+  std::vector<Bond> bonds;
+  std::vector<ParticleSource> particles;
+  std::vector<Wall> walls;
+  std::vector<Stage> stages;
+  Output output;
+};
+
+}  // namespace ballast::spec
