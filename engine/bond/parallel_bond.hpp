@@ -1,0 +1,126 @@
+#pragma once
+// Linear parallel bond (Potyondy & Cundall 2004, "A bonded-particle model for rock", IJRMMS 41;
+// PFC 5.0 "Linear Parallel Bond Model"). A bonded interface of radius rbar = lambda min(R1, R2)
+// on the contact plane carries force and moment, in parallel with the linear contact.
+//
+// Conventions as in linear_contact.hpp: n points from i to j, quantities are those acting on j.
+// The bond normal force `fn` is positive in TENSION (so sigma = fn / A + ...).
+
+#include "engine/core/types.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+namespace ballast {
+
+/// Parameters of the parallel bond for one material pair, resolved at set-up.
+struct ParallelBondLaw {
+  double gap = 0.0;                ///< install when the surface gap <= gap, m
+  double radius_multiplier = 1.0;  ///< lambda
+  bool deformability = false;      ///< stiffness from emod (true) or kn/ks (false)
+  double kn = 0.0;                 ///< normal stiffness per area, Pa/m
+  double ks = 0.0;                 ///< shear stiffness per area, Pa/m
+  double emod = 0.0;               ///< E*_bar, Pa: kbar_n = E*_bar / (R1 + R2)
+  double kratio = 1.0;             ///< kbar_n / kbar_s
+  double tensile_strength = 0.0;   ///< sigma_c, Pa
+  double cohesion = 0.0;           ///< c, Pa
+  double friction_angle = 0.0;     ///< phi, rad
+  double moment_factor = 1.0;      ///< beta
+  bool same_body_only = true;
+
+  [[nodiscard]] double normal_stiffness(double ri, double rj) const {
+    return deformability ? emod / (ri + rj) : kn;
+  }
+  [[nodiscard]] double shear_stiffness(double ri, double rj) const {
+    return deformability ? normal_stiffness(ri, rj) / kratio : ks;
+  }
+};
+
+/// Section and strength of one installed bond (copied per bond so strengths may vary).
+struct BondSection {
+  double radius = 0.0;  ///< rbar, m
+  double kn = 0.0;      ///< Pa/m
+  double ks = 0.0;      ///< Pa/m
+  double sigma_c = 0.0;
+  double cohesion = 0.0;
+  double tan_phi = 0.0;
+  double beta = 1.0;
+
+  [[nodiscard]] double area() const { return pi * radius * radius; }
+  [[nodiscard]] double inertia() const { return 0.25 * pi * radius * radius * radius * radius; }
+  [[nodiscard]] double polar() const { return 0.5 * pi * radius * radius * radius * radius; }
+};
+
+/// Accumulated state of a bond: forces and moments on j, in the current contact plane.
+struct BondState {
+  double fn = 0.0;             ///< normal force, tension positive, N
+  Vec3 fs = Vec3::Zero();      ///< shear force on j, N
+  double mt = 0.0;             ///< twisting moment on j about n, N m
+  Vec3 mb = Vec3::Zero();      ///< bending moment on j, N m
+};
+
+/// How a bond failed.
+enum class BondFailure : std::uint8_t { none = 0, tension = 1, shear = 2 };
+
+/// Result of one bond update.
+struct BondResult {
+  Vec3 force = Vec3::Zero();   ///< force on j, N
+  Vec3 moment = Vec3::Zero();  ///< moment on j (not counting the force's lever arm), N m
+  double sigma = 0.0;          ///< maximum normal stress on the bond periphery, Pa
+  double tau = 0.0;            ///< maximum shear stress, Pa
+  BondFailure failure = BondFailure::none;
+};
+
+/// Keeps a vector in the plane normal to n with its magnitude (the plane rotates each step).
+inline void rotate_into_plane(Vec3& v, const Vec3& n) {
+  const double old2 = v.squaredNorm();
+  if (old2 == 0.0) return;
+  v -= v.dot(n) * n;
+  const double new2 = v.squaredNorm();
+  if (new2 > 0.0) v *= std::sqrt(old2 / new2);
+}
+
+/// Advances the bond by one step from the relative velocity at the contact point `v_rel` and
+/// relative angular velocity `w_rel` (both of j minus i), then checks strength:
+///   sigma = fn/A + beta |Mb| rbar / I,  tau = |Fs|/A + beta |Mt| rbar / J,
+/// tension failure if sigma >= sigma_c, else shear failure if tau >= c - (fn/A) tan(phi).
+inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n, const Vec3& v_rel,
+                                         const Vec3& w_rel, double dt, BondState& st) {
+  const double area = s.area();
+  const double inertia = s.inertia();
+  const double polar = s.polar();
+
+  rotate_into_plane(st.fs, n);
+  rotate_into_plane(st.mb, n);
+
+  const double vn = v_rel.dot(n);
+  const Vec3 vt = v_rel - vn * n;
+  const double wn = w_rel.dot(n);
+  const Vec3 wb = w_rel - wn * n;
+
+  st.fn += s.kn * area * vn * dt;  // separating (vn > 0) builds tension
+  st.fs -= s.ks * area * dt * vt;
+  st.mt -= s.ks * polar * wn * dt;
+  st.mb -= s.kn * inertia * dt * wb;
+
+  BondResult out;
+  out.force = -st.fn * n + st.fs;
+  out.moment = st.mt * n + st.mb;
+  out.sigma = st.fn / area + s.beta * st.mb.norm() * s.radius / inertia;
+  out.tau = st.fs.norm() / area + s.beta * std::abs(st.mt) * s.radius / polar;
+  if (out.sigma >= s.sigma_c) {
+    out.failure = BondFailure::tension;
+  } else if (out.tau >= s.cohesion - (st.fn / area) * s.tan_phi) {
+    out.failure = BondFailure::shear;
+  }
+  return out;
+}
+
+/// Strain energy stored in a bond, J.
+inline double bond_strain_energy(const BondSection& s, const BondState& st) {
+  const double a = s.area();
+  return 0.5 * (st.fn * st.fn / (s.kn * a) + st.fs.squaredNorm() / (s.ks * a) +
+                st.mt * st.mt / (s.ks * s.polar()) + st.mb.squaredNorm() / (s.kn * s.inertia()));
+}
+
+}  // namespace ballast

@@ -1,0 +1,465 @@
+#include "engine/system/system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace ballast {
+namespace {
+
+constexpr double infinite_radius = std::numeric_limits<double>::infinity();
+
+bool translation_fixed(std::uint8_t fix) { return (fix & fix_translation) == fix_translation; }
+
+ContactKey pair_key(ParticleId a, ParticleId b) {
+  return a < b ? ContactKey{a, b, 0} : ContactKey{b, a, 0};
+}
+
+}  // namespace
+
+System::System() : halo_(&serial_halo_) {}
+
+double System::ghost_cutoff() const {
+  double rmax = 0.0;
+  for (std::size_t i = 0; i < particles.n_owned; ++i) rmax = std::max(rmax, particles.radius[i]);
+  rmax = reducer().max(rmax);
+  // A ghost must be present for every pair within ri + rj + skin, and for every bond partner.
+  double bond_reach = 0.0;
+  for (const auto& law : laws.bond_laws) bond_reach = std::max(bond_reach, law.gap);
+  return 2.0 * rmax + settings.skin + bond_reach;
+}
+
+double System::effective_mass(std::size_t i, std::size_t j) const {
+  const Particles& p = particles;
+  const double mi = 1.0 / p.inv_mass[i];
+  const double mj = 1.0 / p.inv_mass[j];
+  if (translation_fixed(p.fixity[i])) return mj;
+  if (translation_fixed(p.fixity[j])) return mi;
+  return mi * mj / (mi + mj);
+}
+
+void System::initialize() {
+  if (settings.dt <= 0.0) throw std::invalid_argument("System: time step must be positive");
+  if (settings.skin <= 0.0) throw std::invalid_argument("System: Verlet skin must be positive");
+  const std::size_t nmat = laws.material_count();
+  for (std::size_t i = 0; i < particles.n_owned; ++i) {
+    if (particles.material[i] < 0 || static_cast<std::size_t>(particles.material[i]) >= nmat)
+      throw std::invalid_argument("System: sphere with an unknown material index");
+  }
+  const double cut = ghost_cutoff();
+  const Vec3 len = domain.length();
+  for (int k = 0; k < 3; ++k) {
+    if (domain.periodic[k] && len[k] <= 2.0 * cut)
+      throw std::invalid_argument("System: a periodic box length must exceed twice the ghost cutoff");
+  }
+  rebuild_requested_ = true;
+  rebuild();
+  compute_forces();
+  initialized_ = true;
+}
+
+void System::map_ids() {
+  ids_.reset(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    ids_.insert(particles.id[i], static_cast<std::int64_t>(i));
+  if (bonds.map_indices(ids_) != 0)
+    throw std::runtime_error("System: a bonded sphere is missing from this rank (ghost cutoff too small)");
+}
+
+void System::save_contact_history(ContactHistory& history) const {
+  history.clear();
+  const Particles& p = particles;
+  for (std::size_t i = 0; i < p.n_owned && !neighbors_.first.empty(); ++i) {
+    for (std::uint32_t k = neighbors_.first[i]; k < neighbors_.first[i + 1]; ++k) {
+      if (pair_shear_[k].squaredNorm() == 0.0 && pair_fn_[k] == 0.0) continue;
+      const Vec3& s = pair_shear_[k];
+      const double values[3] = {s[0], s[1], s[2]};
+      history.store(pair_key(p.id[i], p.id[neighbors_.partner[k]]), values);
+    }
+  }
+}
+
+void System::rebuild() {
+  // 1. Keep the history of touching contacts by global key.
+  save_contact_history(saved_contacts_);
+  saved_wall_contacts_.clear();
+  for (const auto& c : wall_candidates_) {
+    for (const auto& s : c.slots) {
+      if (!s.used) continue;
+      const double values[3] = {s.shear[0], s.shear[1], s.shear[2]};
+      saved_wall_contacts_.store(ContactKey{particles.id[c.sphere], c.wall, s.feature}, values);
+    }
+  }
+
+  // 2. Reorder owned spheres for memory locality now and then, then migrate and build ghosts.
+  particles.drop_ghosts();
+  if (settings.sort_every > 0 && rebuilds_ % static_cast<std::int64_t>(settings.sort_every) == 0) {
+    neighbors_.cell_order(particles, settings.skin, order_);
+    particles.permute_owned(order_, sort_scratch_);
+  }
+  halo_->exchange(particles, domain, ghost_cutoff(), saved_contacts_, bonds);
+
+  // 3. New list, history restored by key; bonds find their spheres by ID.
+  neighbors_.build(particles, settings.skin);
+  restore_history();
+  map_ids();
+  find_wall_candidates();
+
+  x_at_rebuild_.assign(particles.x.begin(), particles.x.begin() + static_cast<std::ptrdiff_t>(particles.n_owned));
+  for (auto& wall : walls) wall.mark_rebuild();
+  ++rebuilds_;
+  rebuild_requested_ = false;
+}
+
+void System::restore_history() {
+  const Particles& p = particles;
+  const std::size_t npairs = neighbors_.pair_count();
+  pair_shear_.resize(npairs);
+  pair_fn_.resize(npairs);
+  double values[3];
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    for (std::uint32_t k = neighbors_.first[i]; k < neighbors_.first[i + 1]; ++k) {
+      pair_fn_[k] = 0.0;
+      if (saved_contacts_.size() > 0 &&
+          saved_contacts_.load(pair_key(p.id[i], p.id[neighbors_.partner[k]]), values)) {
+        pair_shear_[k] = Vec3(values[0], values[1], values[2]);
+      } else {
+        pair_shear_[k].setZero();
+      }
+    }
+  }
+}
+
+void System::find_wall_candidates() {
+  wall_candidates_.clear();
+  const Particles& p = particles;
+  WallTouch touches[wall_slots];
+  double values[3];
+  for (std::uint32_t w = 0; w < walls.size(); ++w) {
+    const WallGeometry& g = walls[w].geometry();
+    const Vec3 lo = g.lo();
+    const Vec3 hi = g.hi();
+    for (std::uint32_t i = 0; i < p.n_owned; ++i) {
+      if (translation_fixed(p.fixity[i]) && (p.fixity[i] & fix_rotation) == fix_rotation) continue;
+      const double range = p.radius[i] + settings.skin;
+      const Vec3& x = p.x[i];
+      if ((x.array() < lo.array() - range).any() || (x.array() > hi.array() + range).any()) continue;
+      const int nt = g.query(x, range, touches, wall_slots);
+      if (nt == 0) continue;
+      WallCandidate c;
+      c.sphere = i;
+      c.wall = w;
+      for (int t = 0; t < nt; ++t) {
+        if (saved_wall_contacts_.size() == 0) break;
+        const ContactKey key{p.id[i], w, touches[t].feature};
+        if (!saved_wall_contacts_.load(key, values)) continue;
+        for (auto& s : c.slots) {
+          if (s.used) continue;
+          s = WallSlot{touches[t].feature, true, Vec3(values[0], values[1], values[2])};
+          break;
+        }
+      }
+      wall_candidates_.push_back(c);
+    }
+  }
+}
+
+bool System::rebuild_needed() const {
+  double max_d2 = 0.0;
+  for (std::size_t i = 0; i < particles.n_owned; ++i)
+    max_d2 = std::max(max_d2, (particles.x[i] - x_at_rebuild_[i]).squaredNorm());
+  double wall_move = 0.0;
+  for (const auto& wall : walls) wall_move = std::max(wall_move, wall.moved_since_rebuild());
+  const double d = std::sqrt(max_d2);
+  const bool local = rebuild_requested_ || 2.0 * d > settings.skin || d + wall_move > settings.skin;
+  return reducer().any(local);
+}
+
+void System::advance() {
+  if (!initialized_) initialize();
+  auto t0 = PhaseTimers::Clock::now();
+  first_half_kick_and_drift();
+  for (auto& wall : walls) {
+    wall.update_velocity(time, settings.dt);
+    wall.advance(settings.dt);
+  }
+  t0 = timers.lap(Phase::integrate, t0);
+
+  if (rebuild_needed()) {
+    rebuild();
+    t0 = timers.lap(Phase::neighbor, t0);
+  } else {
+    halo_->update_ghosts(particles);
+    t0 = timers.lap(Phase::halo, t0);
+  }
+
+  compute_forces();
+
+  t0 = PhaseTimers::Clock::now();
+  apply_local_damping();
+  second_half_kick();
+  ++step;
+  time += settings.dt;
+  timers.lap(Phase::integrate, t0);
+}
+
+void System::compute_forces() {
+  auto t0 = PhaseTimers::Clock::now();
+  Particles& p = particles;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    p.f[i].setZero();
+    p.t[i].setZero();
+  }
+  for (std::size_t i = 0; i < p.n_owned; ++i) p.f[i] += p.mass[i] * settings.gravity;
+  t0 = timers.lap(Phase::integrate, t0);
+  compute_contacts();
+  t0 = timers.lap(Phase::contacts, t0);
+  compute_bonds();
+  t0 = timers.lap(Phase::bonds, t0);
+  compute_wall_contacts();
+  t0 = timers.lap(Phase::walls, t0);
+  halo_->reverse_forces(p);
+  timers.lap(Phase::halo, t0);
+}
+
+void System::compute_contacts() {
+  Particles& p = particles;
+  const double dt = settings.dt;
+  double slip = 0.0;
+  double dash = 0.0;
+  const auto& first = neighbors_.first;
+  const auto& partner = neighbors_.partner;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i];
+    const MaterialIndex mi = p.material[i];
+    for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const Vec3 d = p.x[j] - xi;
+      const double rsum = ri + p.radius[j];
+      const double r2 = d.squaredNorm();
+      if (r2 >= rsum * rsum) {
+        pair_shear_[k].setZero();
+        pair_fn_[k] = 0.0;
+        continue;
+      }
+      const LinearContactLaw* law = laws.contact(mi, p.material[j]);
+      if (law == nullptr) continue;
+      const double r = std::sqrt(r2);
+      const Vec3 nrm = d / r;
+      const double overlap = rsum - r;
+      const double arm_i = ri - 0.5 * overlap;
+      const double arm_j = p.radius[j] - 0.5 * overlap;
+      // Velocity of j relative to i at the contact point.
+      const Vec3 v_rel = (p.v[j] - p.w[j].cross(arm_j * nrm)) - (p.v[i] + p.w[i].cross(arm_i * nrm));
+      const double kn = law->normal_stiffness(ri, p.radius[j]);
+      const double ks = law->shear_stiffness(ri, p.radius[j]);
+      const ContactResult res =
+          evaluate_linear(*law, nrm, overlap, v_rel, effective_mass(i, j), kn, ks, dt, pair_shear_[k]);
+      pair_fn_[k] = res.normal_force;
+      p.f[j] += res.force;
+      p.f[i] -= res.force;
+      const Vec3 nxf = nrm.cross(res.force);
+      p.t[i] -= arm_i * nxf;
+      p.t[j] -= arm_j * nxf;
+      slip += res.slip_energy;
+      dash += res.dashpot_energy;
+    }
+  }
+  energy.slip += slip;
+  energy.dashpot += dash;
+}
+
+void System::compute_bonds() {
+  Particles& p = particles;
+  const double dt = settings.dt;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    if (bonds.broken[k]) continue;
+    const auto i = static_cast<std::size_t>(bonds.ia[k]);
+    const auto j = static_cast<std::size_t>(bonds.ib[k]);
+    if (i >= p.n_owned) continue;  // evaluated by the rank that owns the lower ID
+    const Vec3 d = domain.minimum_image(p.x[j] - p.x[i]);
+    const double r = d.norm();
+    const Vec3 nrm = d / r;
+    const double gap = r - p.radius[i] - p.radius[j];
+    const Vec3 arm_i = (p.radius[i] + 0.5 * gap) * nrm;
+    const Vec3 arm_j = arm_i - d;
+    const Vec3 v_rel = (p.v[j] + p.w[j].cross(arm_j)) - (p.v[i] + p.w[i].cross(arm_i));
+    const Vec3 w_rel = p.w[j] - p.w[i];
+    const BondResult res = evaluate_parallel_bond(bonds.section[k], nrm, v_rel, w_rel, dt, bonds.state[k]);
+    if (res.failure != BondFailure::none) {
+      BreakEvent e;
+      e.time = time + dt;
+      e.step = step + 1;
+      e.position = p.x[i] + arm_i;
+      e.mode = res.failure;
+      e.sigma = res.sigma;
+      e.tau = res.tau;
+      e.radius = bonds.section[k].radius;
+      e.a = bonds.a[k];
+      e.b = bonds.b[k];
+      e.body = bonds.body[k];
+      energy.bond_released += bond_strain_energy(bonds.section[k], bonds.state[k]);
+      bonds.mark_broken(k, e);
+      continue;
+    }
+    p.f[j] += res.force;
+    p.f[i] -= res.force;
+    p.t[j] += arm_j.cross(res.force) + res.moment;
+    p.t[i] -= arm_i.cross(res.force) + res.moment;
+  }
+}
+
+void System::compute_wall_contacts() {
+  Particles& p = particles;
+  const double dt = settings.dt;
+  for (auto& wall : walls) {
+    wall.force.setZero();
+    wall.contact_stiffness = 0.0;
+  }
+  WallTouch touches[wall_slots];
+  double slip = 0.0;
+  double dash = 0.0;
+  double work = 0.0;
+  for (auto& c : wall_candidates_) {
+    const std::size_t i = c.sphere;
+    Wall& wall = walls[c.wall];
+    const double ri = p.radius[i];
+    const int nt = wall.geometry().query(p.x[i], ri, touches, wall_slots);
+    bool seen[wall_slots] = {false, false, false, false};
+    for (int t = 0; t < nt; ++t) {
+      const double overlap = ri - touches[t].distance;
+      if (overlap <= 0.0) continue;
+      const LinearContactLaw* law = laws.contact(wall.material(), p.material[i]);
+      if (law == nullptr) continue;
+      int slot = -1;
+      for (int s = 0; s < wall_slots; ++s)
+        if (c.slots[static_cast<std::size_t>(s)].used && c.slots[static_cast<std::size_t>(s)].feature == touches[t].feature) slot = s;
+      if (slot < 0) {
+        for (int s = 0; s < wall_slots && slot < 0; ++s)
+          if (!c.slots[static_cast<std::size_t>(s)].used && !seen[s]) slot = s;
+        if (slot < 0) continue;
+        c.slots[static_cast<std::size_t>(slot)] = WallSlot{touches[t].feature, true, Vec3::Zero()};
+      }
+      seen[slot] = true;
+      WallSlot& s = c.slots[static_cast<std::size_t>(slot)];
+      // The wall is body i of the law (n from wall to sphere), the sphere is body j.
+      const Vec3& nrm = touches[t].normal;
+      const double arm = ri - 0.5 * overlap;
+      const Vec3 v_rel = (p.v[i] - p.w[i].cross(arm * nrm)) - wall.velocity();
+      const double kn = law->normal_stiffness(ri, infinite_radius);
+      const double ks = law->shear_stiffness(ri, infinite_radius);
+      const ContactResult res =
+          evaluate_linear(*law, nrm, overlap, v_rel, 1.0 / p.inv_mass[i], kn, ks, dt, s.shear);
+      p.f[i] += res.force;
+      p.t[i] -= arm * nrm.cross(res.force);
+      wall.force -= res.force;
+      wall.contact_stiffness += kn;
+      slip += res.slip_energy;
+      dash += res.dashpot_energy;
+      work += res.force.dot(wall.velocity()) * dt;
+    }
+    for (int s = 0; s < wall_slots; ++s) {
+      if (!seen[s]) c.slots[static_cast<std::size_t>(s)] = WallSlot{};
+    }
+  }
+  energy.slip += slip;
+  energy.dashpot += dash;
+  energy.wall_work += work;
+  if (walls.empty()) return;
+  // Every rank must see the same wall force to move the wall the same way.
+  wall_reduce_.resize(walls.size() * 4);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    wall_reduce_[4 * w + 0] = walls[w].force[0];
+    wall_reduce_[4 * w + 1] = walls[w].force[1];
+    wall_reduce_[4 * w + 2] = walls[w].force[2];
+    wall_reduce_[4 * w + 3] = walls[w].contact_stiffness;
+  }
+  reducer().sum(wall_reduce_);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    walls[w].force = Vec3(wall_reduce_[4 * w], wall_reduce_[4 * w + 1], wall_reduce_[4 * w + 2]);
+    walls[w].contact_stiffness = wall_reduce_[4 * w + 3];
+  }
+}
+
+void System::first_half_kick_and_drift() {
+  Particles& p = particles;
+  const double half = 0.5 * settings.dt;
+  const double dt = settings.dt;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const std::uint8_t fix = p.fixity[i];
+    if (fix == 0) {
+      p.v[i] += (half * p.inv_mass[i]) * p.f[i];
+      p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        if (!(fix & (1u << k))) p.v[i][k] += half * p.inv_mass[i] * p.f[i][k];
+        if (!(fix & (8u << k))) p.w[i][k] += half * p.inv_inertia[i] * p.t[i][k];
+      }
+    }
+    p.x[i] += dt * p.v[i];
+  }
+}
+
+void System::second_half_kick() {
+  Particles& p = particles;
+  const double half = 0.5 * settings.dt;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const std::uint8_t fix = p.fixity[i];
+    if (fix == 0) {
+      p.v[i] += (half * p.inv_mass[i]) * p.f[i];
+      p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        if (!(fix & (1u << k))) p.v[i][k] += half * p.inv_mass[i] * p.f[i][k];
+        if (!(fix & (8u << k))) p.w[i][k] += half * p.inv_inertia[i] * p.t[i][k];
+      }
+    }
+  }
+}
+
+void System::apply_local_damping() {
+  // The unbalanced force (before damping) feeds the solve ratio.
+  {
+    const Particles& q = particles;
+    double sum = 0.0;
+    std::int64_t count = 0;
+    for (std::size_t i = 0; i < q.n_owned; ++i) {
+      if (translation_fixed(q.fixity[i])) continue;
+      sum += q.f[i].norm();
+      ++count;
+    }
+    unbalanced_sum_ = sum;
+    unbalanced_count_ = count;
+  }
+  const double alpha = settings.local_damping;
+  if (alpha <= 0.0) return;
+  // PFC local damping: each force component is reduced by alpha |F| against the velocity, using
+  // the mid-step velocity (the damped force is then used by both half kicks).
+  Particles& p = particles;
+  double dissipated = 0.0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double vk = p.v[i][k];
+      const double fk = p.f[i][k];
+      if (vk != 0.0) {
+        const double fd = -alpha * std::abs(fk) * (vk > 0.0 ? 1.0 : -1.0);
+        p.f[i][k] = fk + fd;
+        dissipated -= fd * vk;
+      }
+      const double wk = p.w[i][k];
+      const double tk = p.t[i][k];
+      if (wk != 0.0) {
+        const double td = -alpha * std::abs(tk) * (wk > 0.0 ? 1.0 : -1.0);
+        p.t[i][k] = tk + td;
+        dissipated -= td * wk;
+      }
+    }
+  }
+  energy.local_damping += dissipated * settings.dt;
+}
+
+}  // namespace ballast

@@ -1,0 +1,186 @@
+#pragma once
+// The running model: spheres, laws, bonds, walls, and the time step that ties them together.
+
+#include "engine/bond/bond_store.hpp"
+#include "engine/contact/contact_history.hpp"
+#include "engine/contact/linear_contact.hpp"
+#include "engine/core/comm.hpp"
+#include "engine/core/domain.hpp"
+#include "engine/core/id_map.hpp"
+#include "engine/core/particles.hpp"
+#include "engine/neighbor/neighbor_list.hpp"
+#include "engine/system/serial_halo.hpp"
+#include "engine/system/timers.hpp"
+#include "engine/walls/wall.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ballast {
+
+/// Energy bookkeeping. Cumulative terms only grow; the rest are evaluated on demand.
+struct EnergyLedger {
+  double slip = 0.0;           ///< dissipated by Coulomb slip, J
+  double dashpot = 0.0;        ///< dissipated by contact dashpots, J
+  double local_damping = 0.0;  ///< dissipated by local damping, J
+  double wall_work = 0.0;      ///< work done on the spheres by moving walls, J
+  double bond_released = 0.0;  ///< strain energy lost when bonds broke, J
+};
+
+/// A snapshot of global quantities (reduced over ranks).
+struct SystemStats {
+  double kinetic = 0.0;        ///< translational + rotational kinetic energy (gravitational mass), J
+  double potential = 0.0;      ///< gravitational potential energy relative to the origin, J
+  double contact_strain = 0.0;  ///< strain energy in contact springs, J
+  double bond_strain = 0.0;    ///< strain energy in intact bonds, J
+  std::int64_t spheres = 0;
+  std::int64_t contacts = 0;   ///< touching sphere-sphere pairs
+  std::int64_t wall_contacts = 0;
+  std::int64_t bonds_intact = 0;
+  std::int64_t bonds_broken = 0;
+  double max_overlap_ratio = 0.0;  ///< largest overlap / smaller radius
+};
+
+/// Material names and which contact and bond law applies to each material pair.
+struct LawTable {
+  std::vector<std::string> material_names;
+  std::vector<double> material_density;
+  std::vector<LinearContactLaw> contact_laws;
+  std::vector<int> contact_of_pair;  ///< nmat x nmat, -1 = no law
+  std::vector<ParallelBondLaw> bond_laws;
+  std::vector<int> bond_of_pair;     ///< nmat x nmat, -1 = no bond
+
+  [[nodiscard]] std::size_t material_count() const { return material_names.size(); }
+  /// Adds a material and returns its index.
+  MaterialIndex add_material(const std::string& name, double density);
+  [[nodiscard]] std::optional<MaterialIndex> find_material(const std::string& name) const;
+  void set_contact(MaterialIndex a, MaterialIndex b, const LinearContactLaw& law);
+  void set_bond(MaterialIndex a, MaterialIndex b, const ParallelBondLaw& law);
+  [[nodiscard]] const LinearContactLaw* contact(MaterialIndex a, MaterialIndex b) const {
+    const int k = contact_of_pair[static_cast<std::size_t>(a) * material_count() + static_cast<std::size_t>(b)];
+    return k < 0 ? nullptr : &contact_laws[static_cast<std::size_t>(k)];
+  }
+  [[nodiscard]] const ParallelBondLaw* bond(MaterialIndex a, MaterialIndex b) const {
+    const int k = bond_of_pair[static_cast<std::size_t>(a) * material_count() + static_cast<std::size_t>(b)];
+    return k < 0 ? nullptr : &bond_laws[static_cast<std::size_t>(k)];
+  }
+};
+
+/// Settings of the time integration.
+struct StepSettings {
+  double dt = 0.0;              ///< s
+  Vec3 gravity = Vec3::Zero();  ///< m/s^2
+  double local_damping = 0.0;   ///< alpha
+  double skin = 0.0;            ///< m
+  double sort_every = 20;       ///< reorder spheres by cell every this many rebuilds (0 = never)
+};
+
+/// The running model. Call initialize() after filling particles, laws, bonds and walls.
+class System {
+ public:
+  System();
+
+  Particles particles;
+  Domain domain;
+  LawTable laws;
+  BondStore bonds;
+  std::vector<Wall> walls;
+  StepSettings settings;
+  std::int64_t step = 0;
+  double time = 0.0;
+  EnergyLedger energy;
+  PhaseTimers timers;
+
+  /// Uses `halo` for migration, ghosts and reductions (the serial halo by default). Not owned.
+  void set_halo(Halo* halo) { halo_ = halo; }
+  [[nodiscard]] const Reducer& reducer() const { return halo_->reducer(); }
+
+  /// Validates the model, builds the first neighbour list and computes the initial forces.
+  void initialize();
+  /// Advances one time step (velocity Verlet).
+  void advance();
+  /// Advances n steps.
+  void run(std::int64_t n) {
+    for (std::int64_t k = 0; k < n; ++k) advance();
+  }
+
+  /// Installs parallel bonds between sphere pairs whose surface gap is within the bond gap of
+  /// their material pair's bond law; returns how many were added (over all ranks).
+  std::int64_t install_bonds();
+
+  /// Critical time step of the current model (reduced minimum), s.
+  [[nodiscard]] double critical_timestep() const;
+  /// Mean unbalanced force over free spheres divided by mean contact force (PFC's ratio).
+  [[nodiscard]] double solve_ratio() const;
+  /// Energies and counts, reduced over ranks.
+  [[nodiscard]] SystemStats stats() const;
+  /// Scales inertial masses uniformly by `factor` (1 = physical).
+  void scale_inertia(double factor);
+  /// PFC-style density scaling: inertial mass and inertia of each sphere raised so that its own
+  /// critical step is at least dt / safety, from the stiffness of its current contacts and bonds.
+  void scale_inertia_for_step(double dt, double safety);
+
+  /// Forces a neighbour rebuild at the next step (after adding or removing spheres).
+  void request_rebuild() { rebuild_requested_ = true; }
+  [[nodiscard]] std::int64_t rebuild_count() const { return rebuilds_; }
+  [[nodiscard]] const NeighborList& neighbors() const { return neighbors_; }
+  /// Normal force of pair k of the neighbour list, N (0 if not touching).
+  [[nodiscard]] double pair_normal_force(std::size_t k) const { return pair_fn_[k]; }
+  /// Shear force history of pair k, N.
+  [[nodiscard]] const Vec3& pair_shear(std::size_t k) const { return pair_shear_[k]; }
+  /// Saves live contact history into `history` by key (used by snapshots and migration).
+  void save_contact_history(ContactHistory& history) const;
+
+ private:
+  struct WallSlot {
+    std::uint32_t feature = 0;
+    bool used = false;
+    Vec3 shear = Vec3::Zero();
+  };
+  static constexpr int wall_slots = 4;
+  /// A sphere near a wall, with a few history slots keyed by wall feature.
+  struct WallCandidate {
+    std::uint32_t sphere = 0;
+    std::uint32_t wall = 0;
+    std::array<WallSlot, wall_slots> slots{};
+  };
+
+  void rebuild();
+  [[nodiscard]] bool rebuild_needed() const;
+  void compute_forces();
+  void compute_contacts();
+  void compute_bonds();
+  void compute_wall_contacts();
+  void first_half_kick_and_drift();
+  void second_half_kick();
+  void apply_local_damping();
+  void restore_history();
+  void find_wall_candidates();
+  void map_ids();
+  [[nodiscard]] double ghost_cutoff() const;
+  [[nodiscard]] double effective_mass(std::size_t i, std::size_t j) const;
+
+  SerialHalo serial_halo_;
+  Halo* halo_ = nullptr;
+  NeighborList neighbors_;
+  std::vector<Vec3> pair_shear_;
+  std::vector<double> pair_fn_;
+  std::vector<WallCandidate> wall_candidates_;
+  ContactHistory saved_contacts_{3};
+  ContactHistory saved_wall_contacts_{3};
+  IdMap ids_;
+  std::vector<Vec3> x_at_rebuild_;
+  std::vector<std::size_t> order_;
+  Particles sort_scratch_;
+  std::int64_t rebuilds_ = 0;
+  bool rebuild_requested_ = true;
+  bool initialized_ = false;
+  std::vector<double> wall_reduce_;
+  double unbalanced_sum_ = 0.0;      ///< sum of |net force| over free owned spheres, last step
+  std::int64_t unbalanced_count_ = 0;
+  void sphere_stiffness(std::vector<double>& k_tran, std::vector<double>& k_rot) const;
+};
+
+}  // namespace ballast
