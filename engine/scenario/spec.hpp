@@ -101,6 +101,9 @@ struct RandomSource {
   std::optional<double> porosity;             ///< target porosity of the box
   std::optional<std::int64_t> count;          ///< or a number of spheres
   std::int64_t max_attempts = 1000000;
+  /// Place spheres at random without the overlap check (PFC's "ball distribute"): reaches any
+  /// porosity; the overlaps are then relaxed by a settling stage.
+  bool allow_overlap = false;
 };
 
 /// Spheres from a LAMMPS data file (atom_style sphere): diameter, density and position per atom.

@@ -40,8 +40,7 @@ double System::effective_mass(std::size_t i, std::size_t j) const {
   return mi * mj / (mi + mj);
 }
 
-void System::initialize() {
-  if (settings.dt <= 0.0) throw std::invalid_argument("System: time step must be positive");
+void System::prepare() {
   if (settings.skin <= 0.0) throw std::invalid_argument("System: Verlet skin must be positive");
   const std::size_t nmat = laws.material_count();
   for (std::size_t i = 0; i < particles.n_owned; ++i) {
@@ -56,6 +55,12 @@ void System::initialize() {
   }
   rebuild_requested_ = true;
   rebuild();
+  prepared_ = true;
+}
+
+void System::initialize() {
+  if (!prepared_) prepare();
+  if (settings.dt <= 0.0) throw std::invalid_argument("System: time step must be positive");
   compute_forces();
   initialized_ = true;
 }

@@ -97,8 +97,12 @@ class System {
   void set_halo(Halo* halo) { halo_ = halo; }
   [[nodiscard]] const Reducer& reducer() const { return halo_->reducer(); }
 
-  /// Validates the model, builds the first neighbour list and computes the initial forces.
+  /// Validates the model and builds the first neighbour list (no forces yet, so the time step
+  /// can be chosen from the contacts found).
+  void prepare();
+  /// prepare() if needed, then computes the initial forces. Needs a positive time step.
   void initialize();
+  [[nodiscard]] bool initialized() const { return initialized_; }
   /// Advances one time step (velocity Verlet).
   void advance();
   /// Advances n steps.
@@ -177,6 +181,7 @@ class System {
   std::int64_t rebuilds_ = 0;
   bool rebuild_requested_ = true;
   bool initialized_ = false;
+  bool prepared_ = false;
   std::vector<double> wall_reduce_;
   double unbalanced_sum_ = 0.0;      ///< sum of |net force| over free owned spheres, last step
   std::int64_t unbalanced_count_ = 0;

@@ -21,7 +21,8 @@ struct PairHash {
 }  // namespace
 
 std::int64_t System::install_bonds() {
-  if (!initialized_) initialize();
+  if (!prepared_) prepare();
+  rebuild();  // a fresh list: every pair now within the bond gap is in it
   double max_gap = 0.0;
   for (const auto& law : laws.bond_laws) max_gap = std::max(max_gap, law.gap);
   std::unordered_set<std::pair<ParticleId, ParticleId>, PairHash> existing;

@@ -12,6 +12,12 @@ struct WallTouch {
 class WallGeometry {
  public:
   static WallGeometry plane(const Vec3& point, const Vec3& normal) { WallGeometry g; g.p_ = point; g.n_ = normal.normalized(); return g; }
+  static WallGeometry polygon(std::vector<Vec3>) { throw 1; }
+  static WallGeometry mesh(std::vector<std::array<Vec3,3>>) { throw 1; }
+  static WallGeometry box(const Vec3&, const Vec3&) { throw 1; }
+  static WallGeometry disc(const Vec3&, const Vec3&, double) { throw 1; }
+  static WallGeometry cone(const Vec3&, const Vec3&, double, double, bool) { throw 1; }
+  static WallGeometry cylinder(const Vec3&, const Vec3&, double, double) { throw 1; }
   int query(const Vec3& c, double range, WallTouch* out, int max_out) const {
     const double d = (c - p_).dot(n_);
     if (d >= range || max_out < 1) return 0;

@@ -1,0 +1,277 @@
+#include "engine/scenario/builder.hpp"
+
+#include "engine/generate/packing.hpp"
+#include "engine/walls/stl_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+namespace ballast {
+namespace {
+
+[[noreturn]] void fail(const std::string& key, const std::string& problem) {
+  throw std::invalid_argument("key '" + key + "': " + problem);
+}
+
+MaterialIndex material_index(const System& sys, const std::string& name, const std::string& key) {
+  const auto m = sys.laws.find_material(name);
+  if (!m) fail(key, "unknown material '" + name + "'");
+  return *m;
+}
+
+LinearContactLaw make_contact_law(const spec::Contact& c, const std::string& key) {
+  LinearContactLaw law;
+  if (c.emod) {
+    law.deformability = true;
+    law.emod = *c.emod;
+    law.kratio = c.kratio;
+  } else if (c.kn) {
+    law.kn = *c.kn;
+    law.ks = c.ks ? *c.ks : *c.kn / c.kratio;
+  } else {
+    fail(key, "needs either kn or emod");
+  }
+  law.beta_n = c.damping_normal;
+  law.beta_s = c.damping_shear;
+  law.gamma_n = c.gamma_normal;
+  law.gamma_s = c.gamma_shear;
+  law.mu = c.friction;
+  law.no_tension = c.no_tension;
+  return law;
+}
+
+ParallelBondLaw make_bond_law(const spec::Bond& b, const std::string& key) {
+  ParallelBondLaw law;
+  if (b.emod) {
+    law.deformability = true;
+    law.emod = *b.emod;
+    law.kratio = b.kratio;
+  } else if (b.kn) {
+    law.kn = *b.kn;
+    law.ks = b.ks ? *b.ks : *b.kn / b.kratio;
+  } else {
+    fail(key, "needs either kn or emod");
+  }
+  law.gap = b.gap;
+  law.radius_multiplier = b.radius_multiplier;
+  law.tensile_strength = b.tensile_strength;
+  law.cohesion = b.cohesion;
+  law.friction_angle = b.friction_angle;
+  law.moment_factor = b.moment_factor;
+  law.same_body_only = b.same_body_only;
+  return law;
+}
+
+std::vector<GradingPoint> grading_of(const spec::RandomSource& r) {
+  std::vector<GradingPoint> g;
+  for (const auto& p : r.psd) g.push_back({p.size, p.percent_passing});
+  return g;
+}
+
+}  // namespace
+
+WallGeometry make_geometry(const spec::WallGeometry& geometry) {
+  return std::visit(
+      [](const auto& g) -> WallGeometry {
+        using G = std::decay_t<decltype(g)>;
+        if constexpr (std::is_same_v<G, spec::PlaneGeometry>) {
+          return WallGeometry::plane(g.point, g.normal);
+        } else if constexpr (std::is_same_v<G, spec::PolygonGeometry>) {
+          return WallGeometry::polygon(g.vertices);
+        } else if constexpr (std::is_same_v<G, spec::MeshGeometry>) {
+          return WallGeometry::mesh(read_stl(g.file, g.scale, g.offset));
+        } else if constexpr (std::is_same_v<G, spec::BoxGeometry>) {
+          return WallGeometry::box(g.lo, g.hi);
+        } else if constexpr (std::is_same_v<G, spec::DiscGeometry>) {
+          return WallGeometry::disc(g.center, g.axis, g.radius);
+        } else if constexpr (std::is_same_v<G, spec::ConeGeometry>) {
+          return WallGeometry::cone(g.apex, g.axis, g.radius, g.height, g.capped);
+        } else {
+          return WallGeometry::cylinder(g.base, g.axis, g.radius, g.height);
+        }
+      },
+      geometry);
+}
+
+WallDrive make_drive(const spec::WallMotion& m, double area, double time) {
+  WallDrive d;
+  d.velocity = m.velocity;
+  d.direction = m.direction.normalized();
+  d.amplitude = m.amplitude;
+  d.frequency = m.frequency;
+  d.phase = m.phase;
+  d.start_time = time;
+  d.gain = m.gain;
+  d.max_speed = m.max_speed;
+  d.cyclic_frequency = m.cyclic_frequency;
+  switch (m.kind) {
+    case spec::WallMotion::Kind::fixed: d.kind = WallDrive::Kind::fixed; break;
+    case spec::WallMotion::Kind::velocity: d.kind = WallDrive::Kind::velocity; break;
+    case spec::WallMotion::Kind::sinusoid: d.kind = WallDrive::Kind::sinusoid; break;
+    case spec::WallMotion::Kind::servo: {
+      d.kind = WallDrive::Kind::servo;
+      const double a = m.area > 0.0 ? m.area : area;
+      if (m.target_force) {
+        d.target_force = *m.target_force;
+        d.cyclic_amplitude = m.cyclic_amplitude;
+      } else {
+        if (!(a > 0.0)) throw std::invalid_argument("a servo with a target stress needs an area");
+        d.target_force = *m.target_stress * a;
+        d.cyclic_amplitude = m.cyclic_amplitude * a;
+      }
+      break;
+    }
+  }
+  return d;
+}
+
+void build_system(const spec::Scenario& sc, System& sys) {
+  for (const auto& m : sc.materials) sys.laws.add_material(m.name, m.density);
+  for (std::size_t k = 0; k < sc.contacts.size(); ++k) {
+    const auto& c = sc.contacts[k];
+    const std::string key = "contacts[" + std::to_string(k) + "]";
+    sys.laws.set_contact(material_index(sys, c.material_a, key), material_index(sys, c.material_b, key),
+                         make_contact_law(c, key));
+  }
+  for (std::size_t k = 0; k < sc.bonds.size(); ++k) {
+    const auto& b = sc.bonds[k];
+    const std::string key = "bonds[" + std::to_string(k) + "]";
+    sys.laws.set_bond(material_index(sys, b.material_a, key), material_index(sys, b.material_b, key),
+                      make_bond_law(b, key));
+  }
+
+  std::mt19937_64 rng(sc.seed);
+  ParticleId next_id = 1;
+  auto add_sphere = [&](const Vec3& x, double r, MaterialIndex mat, BodyId body, const spec::SphereState& st,
+                        const std::string& key) {
+    const double rho = sys.laws.material_density[static_cast<std::size_t>(mat)];
+    if (!(rho > 0.0)) fail(key, "material '" + sys.laws.material_names[static_cast<std::size_t>(mat)] +
+                                    "' has no density, so it cannot make spheres");
+    const std::size_t i = sys.particles.add(next_id++, x, r, sphere_mass(rho, r), mat, body);
+    sys.particles.v[i] = st.velocity;
+    sys.particles.w[i] = st.angular_velocity;
+    sys.particles.fixity[i] = st.fixity;
+  };
+  for (std::size_t k = 0; k < sc.particles.size(); ++k) {
+    const auto& src = sc.particles[k];
+    const std::string key = "particles[" + std::to_string(k) + "]";
+    std::visit(
+        [&](const auto& s) {
+          using S = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<S, spec::LammpsDataSource>) {
+            fail(key, "LAMMPS data sources must be read by the io layer before building");
+          } else {
+            const MaterialIndex mat = material_index(sys, src.material, key + ".material");
+            if constexpr (std::is_same_v<S, spec::ExplicitSource>) {
+              for (const auto& e : s.spheres) {
+                spec::SphereState st = src.state;
+                st.velocity += e.velocity;
+                st.angular_velocity += e.angular_velocity;
+                st.fixity |= e.fixity;
+                add_sphere(e.position, e.radius, mat, e.body, st, key);
+              }
+            } else if constexpr (std::is_same_v<S, spec::LatticeSource>) {
+              const auto seeds = s.kind == spec::LatticeSource::Kind::cubic
+                                     ? cubic_lattice(s.lo, s.hi, s.radius, s.spacing)
+                                     : hexagonal_lattice(s.lo, s.hi, s.radius, s.spacing);
+              for (const auto& seed : seeds) add_sphere(seed.x, seed.radius, mat, -1, src.state, key);
+            } else {
+              const Vec3 span = s.hi - s.lo;
+              const double box_volume = span.x() * span.y() * span.z();
+              std::vector<double> radii;
+              if (!s.psd.empty()) {
+                const double solid = s.porosity ? (1.0 - *s.porosity) * box_volume : 0.0;
+                if (!s.porosity) fail(key, "a size distribution needs a target porosity");
+                for (double d : sample_grading(grading_of(s), solid, rng)) radii.push_back(0.5 * d);
+              } else {
+                std::uniform_real_distribution<double> uni(s.radius_min, s.radius_max);
+                if (s.count) {
+                  for (std::int64_t n = 0; n < *s.count; ++n) radii.push_back(uni(rng));
+                } else {
+                  const double solid = (1.0 - s.porosity.value_or(0.5)) * box_volume;
+                  double v = 0.0;
+                  while (v < solid) {
+                    radii.push_back(uni(rng));
+                    v += 4.0 / 3.0 * pi * std::pow(radii.back(), 3);
+                  }
+                }
+                std::sort(radii.begin(), radii.end(), std::greater<>());
+              }
+              try {
+                for (const auto& seed : random_packing(s.lo, s.hi, radii, s.allow_overlap, s.max_attempts, rng))
+                  add_sphere(seed.x, seed.radius, mat, -1, src.state, key);
+              } catch (const std::runtime_error& e) {
+                fail(key, e.what());
+              }
+            }
+          }
+        },
+        src.kind);
+  }
+
+  for (std::size_t k = 0; k < sc.walls.size(); ++k) {
+    const auto& w = sc.walls[k];
+    const std::string key = "walls[" + std::to_string(k) + "]";
+    WallGeometry g = [&] {
+      try {
+        return make_geometry(w.geometry);
+      } catch (const std::exception& e) {
+        fail(key, e.what());
+      }
+    }();
+    sys.walls.emplace_back(w.name, material_index(sys, w.material, key + ".material"), std::move(g), w.area);
+    try {
+      sys.walls.back().set_drive(make_drive(w.motion, w.area, 0.0));
+    } catch (const std::exception& e) {
+      fail(key + ".motion", e.what());
+    }
+  }
+
+  // Domain: as given, or the bounding box of the spheres (non-periodic).
+  sys.domain.periodic = sc.periodic;
+  if ((sc.domain_hi - sc.domain_lo).minCoeff() > 0.0) {
+    sys.domain.lo = sc.domain_lo;
+    sys.domain.hi = sc.domain_hi;
+  } else {
+    if (sc.periodic[0] || sc.periodic[1] || sc.periodic[2]) fail("domain", "periodic axes need lo and hi");
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    for (std::size_t i = 0; i < sys.particles.n_owned; ++i) {
+      lo = i == 0 ? sys.particles.x[i] : lo.cwiseMin(sys.particles.x[i]);
+      hi = i == 0 ? sys.particles.x[i] : hi.cwiseMax(sys.particles.x[i]);
+    }
+    sys.domain.lo = lo;
+    sys.domain.hi = hi;
+  }
+
+  // Every material pair that can meet needs a contact law.
+  std::set<MaterialIndex> sphere_materials(sys.particles.material.begin(), sys.particles.material.end());
+  for (MaterialIndex a : sphere_materials) {
+    for (MaterialIndex b : sphere_materials) {
+      if (b < a || sys.laws.contact(a, b)) continue;
+      fail("contacts", "no contact law between materials '" + sys.laws.material_names[static_cast<std::size_t>(a)] +
+                           "' and '" + sys.laws.material_names[static_cast<std::size_t>(b)] + "'");
+    }
+    for (const auto& w : sys.walls) {
+      if (sys.laws.contact(w.material(), a)) continue;
+      fail("contacts", "no contact law between wall '" + w.name() + "' (material '" +
+                           sys.laws.material_names[static_cast<std::size_t>(w.material())] + "') and material '" +
+                           sys.laws.material_names[static_cast<std::size_t>(a)] + "'");
+    }
+  }
+
+  sys.settings.gravity = sc.gravity;
+  sys.settings.local_damping = sc.local_damping;
+  double skin = sc.skin;
+  if (skin <= 0.0) {
+    double rmin = std::numeric_limits<double>::infinity();
+    for (double r : sys.particles.radius) rmin = std::min(rmin, r);
+    skin = std::isfinite(rmin) ? 0.2 * rmin : 1e-3;
+  }
+  sys.settings.skin = skin;
+  if (sc.mass_scaling.factor != 1.0) sys.scale_inertia(sc.mass_scaling.factor);
+}
+
+}  // namespace ballast

@@ -1,0 +1,20 @@
+#pragma once
+// Turns a validated scenario description into a System: materials and laws, spheres from their
+// sources, walls. File-based sphere sources (LAMMPS data) are resolved by io/ beforehand.
+
+#include "engine/scenario/spec.hpp"
+#include "engine/system/system.hpp"
+#include "engine/walls/wall.hpp"
+
+namespace ballast {
+
+/// Fills `system` from `scenario`. Throws std::invalid_argument naming the scenario key at fault.
+void build_system(const spec::Scenario& scenario, System& system);
+
+/// The wall drive a scenario motion describes (`area` is the wall's area for stress targets).
+WallDrive make_drive(const spec::WallMotion& motion, double area, double time);
+
+/// The wall geometry a scenario geometry describes (reads STL files).
+WallGeometry make_geometry(const spec::WallGeometry& geometry);
+
+}  // namespace ballast

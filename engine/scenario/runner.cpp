@@ -1,0 +1,121 @@
+#include "engine/scenario/runner.hpp"
+
+#include "engine/scenario/builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ballast {
+namespace {
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g s", s);
+  return buf;
+}
+
+}  // namespace
+
+void ScenarioRunner::prepare() {
+  system_.prepare();
+  choose_timestep(nullptr);
+  system_.initialize();
+}
+
+void ScenarioRunner::choose_timestep(const spec::Stage* stage) {
+  const auto& ts = scenario_.timestep;
+  const auto& ms = scenario_.mass_scaling;
+  if (ms.target_step) {
+    // Density scaling: the step is given, the inertial masses follow.
+    system_.settings.dt = *ms.target_step;
+    system_.scale_inertia_for_step(*ms.target_step, ts.safety);
+    return;
+  }
+  const double critical = system_.critical_timestep();
+  if (ts.fixed) {
+    if (*ts.fixed > critical && !ts.allow_above_critical) {
+      throw UnsafeTimestep("timestep.fixed = " + seconds_text(*ts.fixed) + " exceeds the critical time step " +
+                           seconds_text(critical) + (stage ? " at the start of stage '" + stage->name + "'" : "") +
+                           "; lower it, use timestep.safety, or set timestep.allow_above_critical: true");
+    }
+    system_.settings.dt = *ts.fixed;
+  } else {
+    system_.settings.dt = ts.safety * critical;
+  }
+}
+
+Wall& ScenarioRunner::wall_named(const std::string& name, const std::string& stage_name) {
+  for (auto& w : system_.walls)
+    if (w.name() == name) return w;
+  throw std::invalid_argument("stage '" + stage_name + "': no wall named '" + name + "'");
+}
+
+void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/) {
+  if (stage.zero_velocities) {
+    auto& p = system_.particles;
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      if (p.fixity[i] == 0) {
+        p.v[i].setZero();
+        p.w[i].setZero();
+      }
+    }
+  }
+  if (stage.install_bonds) system_.install_bonds();
+  system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
+  system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
+  for (const auto& [name, motion] : stage.wall_motion) {
+    Wall& w = wall_named(name, stage.name);
+    w.set_drive(make_drive(motion, w.area(), system_.time));
+  }
+  // New bonds or contacts change the stiffness: the step is checked again.
+  if (stage.install_bonds || !scenario_.timestep.fixed) choose_timestep(&stage);
+}
+
+void ScenarioRunner::run(RunObserver& observer, std::size_t first_stage) {
+  if (!system_.initialized()) prepare();
+  observer.run_started(system_);
+  for (std::size_t s = first_stage; s < scenario_.stages.size() && !stop_requested_; ++s) {
+    const spec::Stage& stage = scenario_.stages[s];
+    start_stage(stage, s);
+    StageProgress prog;
+    prog.index = s;
+    prog.stage = &stage;
+    const double t0 = system_.time;
+    const Wall* travel_wall = stage.travel ? &wall_named(stage.travel->wall, stage.name) : nullptr;
+    const Vec3 travel_start = travel_wall ? travel_wall->displacement() : Vec3::Zero();
+    observer.stage_started(system_, prog);
+
+    bool met = false;
+    while (!stop_requested_) {
+      if (stage.steps && prog.steps >= *stage.steps) met = true;
+      if (stage.duration && system_.time - t0 >= *stage.duration - 0.5 * system_.settings.dt) met = true;
+      if (travel_wall && (travel_wall->displacement() - travel_start).norm() >= stage.travel->distance) met = true;
+      if (stage.solve_ratio && prog.steps > 0 && prog.steps % ratio_interval == 0) {
+        prog.solve_ratio = system_.solve_ratio();
+        if (prog.solve_ratio <= *stage.solve_ratio) met = true;
+      }
+      if (met) break;
+      if (stage.max_steps > 0 && prog.steps >= stage.max_steps) break;
+
+      if (scenario_.mass_scaling.target_step && prog.steps > 0 && prog.steps % rescale_interval == 0)
+        choose_timestep(&stage);
+      system_.advance();
+      ++prog.steps;
+
+      double fraction = -1.0;
+      if (stage.steps) fraction = static_cast<double>(prog.steps) / static_cast<double>(std::max<std::int64_t>(*stage.steps, 1));
+      if (stage.duration) fraction = std::max(fraction, (system_.time - t0) / *stage.duration);
+      if (travel_wall)
+        fraction = std::max(fraction, (travel_wall->displacement() - travel_start).norm() / stage.travel->distance);
+      if (fraction < 0.0 && stage.max_steps > 0)
+        fraction = static_cast<double>(prog.steps) / static_cast<double>(stage.max_steps);
+      prog.fraction = std::min(fraction, 1.0);
+      observer.step_done(system_, prog);
+    }
+    observer.stage_finished(system_, prog, met);
+  }
+  observer.run_finished(system_);
+}
+
+}  // namespace ballast

@@ -1,0 +1,69 @@
+#pragma once
+// Runs a scenario's stages on a built System: chooses and checks the time step, applies stage
+// actions and wall motions, stops each stage on its criterion, and reports to an observer.
+
+#include "engine/scenario/spec.hpp"
+#include "engine/system/system.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+
+namespace ballast {
+
+/// Where a stage is, for progress lines and outputs.
+struct StageProgress {
+  std::size_t index = 0;           ///< stage number, 0-based
+  const spec::Stage* stage = nullptr;
+  std::int64_t steps = 0;          ///< steps done in this stage
+  double fraction = -1.0;          ///< estimated fraction done (-1 when unknown)
+  double solve_ratio = -1.0;       ///< last measured ratio (-1 when not measured)
+};
+
+/// Receives the run's events. Every method has an empty default.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void run_started(const System& /*system*/) {}
+  virtual void stage_started(const System& /*system*/, const StageProgress& /*progress*/) {}
+  virtual void step_done(const System& /*system*/, const StageProgress& /*progress*/) {}
+  virtual void stage_finished(const System& /*system*/, const StageProgress& /*progress*/,
+                              bool /*criterion_met*/) {}
+  virtual void run_finished(const System& /*system*/) {}
+};
+
+/// A time step above the critical one without permission, or another unsafe setting.
+class UnsafeTimestep : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Drives the stages of one scenario.
+class ScenarioRunner {
+ public:
+  ScenarioRunner(const spec::Scenario& scenario, System& system)
+      : scenario_(scenario), system_(system) {}
+
+  /// Builds neighbour lists, chooses the time step and computes the first forces.
+  void prepare();
+  /// Runs every stage from `first_stage` on.
+  void run(RunObserver& observer, std::size_t first_stage = 0);
+  /// Requests a clean stop at the end of the current step (e.g. from a signal handler).
+  void request_stop() { stop_requested_ = true; }
+  [[nodiscard]] bool stopped() const { return stop_requested_; }
+
+  /// How often (steps) the solve ratio is measured for settling stages.
+  static constexpr std::int64_t ratio_interval = 10;
+  /// How often (steps) density scaling is refreshed when it targets a step.
+  static constexpr std::int64_t rescale_interval = 1000;
+
+ private:
+  void choose_timestep(const spec::Stage* stage);
+  void start_stage(const spec::Stage& stage, std::size_t index);
+  [[nodiscard]] Wall& wall_named(const std::string& name, const std::string& stage_name);
+
+  const spec::Scenario& scenario_;
+  System& system_;
+  volatile bool stop_requested_ = false;
+};
+
+}  // namespace ballast

@@ -1,0 +1,194 @@
+#include "io/run_output.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+
+namespace ballast::io {
+namespace fs = std::filesystem;
+
+void prepare_output_directory(const fs::path& dir, bool overwrite) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec))
+      throw std::runtime_error(dir.string() + ": output path exists and is not a directory");
+    std::string names;
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (count < 5) names += (names.empty() ? "" : ", ") + entry.path().filename().string();
+      ++count;
+    }
+    if (count > 0 && !overwrite) {
+      throw std::runtime_error(dir.string() + ": output directory already holds a run (" + names +
+                               (count > 5 ? ", ..." : "") +
+                               "); choose another with --output DIR or pass --overwrite to replace it");
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir.string() + ": cannot create output directory: " + ec.message());
+}
+
+namespace {
+
+std::FILE* open_for_writing(const fs::path& file) {
+  std::FILE* f = std::fopen(file.string().c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(file.string() + ": cannot open for writing");
+  return f;
+}
+
+std::string duration_text(double s) {
+  if (!std::isfinite(s) || s < 0.0) return "?";
+  const auto total = static_cast<long long>(s + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02lld:%02lld:%02lld", total / 3600, (total / 60) % 60, total % 60);
+  return buf;
+}
+
+}  // namespace
+
+TimeSeriesWriter::TimeSeriesWriter(const fs::path& file, const System& system)
+    : out_(open_for_writing(file)), path_(file) {
+  std::fprintf(out_,
+               "step,time,stage,dt,kinetic,potential,contact_strain,bond_strain,slip_dissipated,"
+               "dashpot_dissipated,damping_dissipated,wall_work,spheres,contacts,wall_contacts,"
+               "bonds_intact,bonds_broken,solve_ratio");
+  for (const auto& w : system.walls) {
+    const char* n = w.name().c_str();
+    std::fprintf(out_, ",%s_fx,%s_fy,%s_fz,%s_dx,%s_dy,%s_dz,%s_vx,%s_vy,%s_vz,%s_stress", n, n, n, n, n, n,
+                 n, n, n, n);
+  }
+  std::fputc('\n', out_);
+}
+
+TimeSeriesWriter::~TimeSeriesWriter() {
+  if (out_) std::fclose(out_);
+}
+
+void TimeSeriesWriter::write(const System& system, const StageProgress& progress, const SystemStats& s,
+                             double ratio) {
+  const EnergyLedger& e = system.energy;
+  std::fprintf(out_, "%lld,%.10g,%s,%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%lld,%lld,%lld,%lld,%lld,%.6g",
+               static_cast<long long>(system.step), system.time,
+               progress.stage ? progress.stage->name.c_str() : "", system.settings.dt, s.kinetic, s.potential,
+               s.contact_strain, s.bond_strain, e.slip, e.dashpot, e.local_damping, e.wall_work,
+               static_cast<long long>(s.spheres), static_cast<long long>(s.contacts),
+               static_cast<long long>(s.wall_contacts), static_cast<long long>(s.bonds_intact),
+               static_cast<long long>(s.bonds_broken), ratio);
+  for (const auto& w : system.walls) {
+    const Vec3& f = w.force;
+    const Vec3& d = w.displacement();
+    const Vec3& v = w.velocity();
+    std::fprintf(out_, ",%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.6g,%.6g,%.10g", f.x(), f.y(), f.z(), d.x(),
+                 d.y(), d.z(), v.x(), v.y(), v.z(), w.stress());
+  }
+  std::fputc('\n', out_);
+  std::fflush(out_);
+}
+
+BreakLogWriter::BreakLogWriter(const fs::path& file) : out_(open_for_writing(file)) {
+  std::fprintf(out_, "time,step,x,y,z,mode,sigma,tau,bond_radius,id_a,id_b,body\n");
+}
+
+BreakLogWriter::~BreakLogWriter() {
+  if (out_) std::fclose(out_);
+}
+
+void BreakLogWriter::write_new(const BondStore& bonds) {
+  if (written_ == bonds.breaks.size()) return;
+  for (; written_ < bonds.breaks.size(); ++written_) {
+    const BreakEvent& b = bonds.breaks[written_];
+    std::fprintf(out_, "%.10g,%lld,%.10g,%.10g,%.10g,%s,%.8g,%.8g,%.8g,%lld,%lld,%lld\n", b.time,
+                 static_cast<long long>(b.step), b.position.x(), b.position.y(), b.position.z(),
+                 b.mode == BondFailure::tension ? "tension" : "shear", b.sigma, b.tau, b.radius,
+                 static_cast<long long>(b.a), static_cast<long long>(b.b), static_cast<long long>(b.body));
+  }
+  std::fflush(out_);
+}
+
+RunOutput::RunOutput(const spec::Scenario& scenario, const fs::path& dir, bool quiet)
+    : scenario_(scenario), dir_(dir), quiet_(quiet) {}
+
+void RunOutput::run_started(const System& system) {
+  root_ = system.reducer().rank() == 0;
+  run_start_ = last_progress_ = Clock::now();
+  run_start_step_ = system.step;
+  const auto spheres = system.stats().spheres;  // collective
+  const double critical = system.critical_timestep();
+  if (!root_) return;
+  series_ = std::make_unique<TimeSeriesWriter>(dir_ / "timeseries.csv", system);
+  if (scenario_.output.breaks) breaks_ = std::make_unique<BreakLogWriter>(dir_ / "breaks.csv");
+  if (!quiet_) {
+    std::printf("ballast: %s: %lld spheres, %zu walls, %zu bonds, dt %.4g s (critical %.4g s), %d rank(s)\n",
+                scenario_.name.c_str(), static_cast<long long>(spheres), system.walls.size(),
+                system.bonds.size(), system.settings.dt, critical, system.reducer().size());
+    std::fflush(stdout);
+  }
+}
+
+void RunOutput::stage_started(const System& system, const StageProgress& progress) {
+  stage_start_ = Clock::now();
+  stage_start_step_ = system.step;
+  if (root_ && !quiet_) {
+    std::printf("stage %zu/%zu '%s' from step %lld, t = %.6g s\n", progress.index + 1, scenario_.stages.size(),
+                progress.stage->name.c_str(), static_cast<long long>(system.step), system.time);
+    std::fflush(stdout);
+  }
+  write_row(system, progress);
+}
+
+void RunOutput::write_row(const System& system, const StageProgress& progress) {
+  const SystemStats stats = system.stats();
+  const double ratio = system.solve_ratio();
+  if (!root_) return;
+  series_->write(system, progress, stats, ratio);
+  if (breaks_) breaks_->write_new(system.bonds);
+}
+
+void RunOutput::step_done(const System& system, const StageProgress& progress) {
+  const auto every = scenario_.output.timeseries_every;
+  if (every > 0 && system.step % every == 0) write_row(system, progress);
+  if (quiet_ || !root_) return;
+  const auto now = Clock::now();
+  if (std::chrono::duration<double>(now - last_progress_).count() >= scenario_.output.progress_seconds) {
+    last_progress_ = now;
+    progress_line(system, progress);
+  }
+}
+
+void RunOutput::progress_line(const System& system, const StageProgress& progress) {
+  const double elapsed = std::chrono::duration<double>(Clock::now() - stage_start_).count();
+  const auto steps = static_cast<double>(system.step - stage_start_step_);
+  const double rate = elapsed > 0.0 ? steps / elapsed : 0.0;
+  double eta = -1.0;
+  if (progress.fraction > 0.0) eta = elapsed * (1.0 - progress.fraction) / progress.fraction;
+  std::printf("  step %lld  t %.6g s  stage '%s' %s  %.4g steps/s  %.3g particle-steps/s  ETA %s",
+              static_cast<long long>(system.step), system.time, progress.stage->name.c_str(),
+              progress.fraction >= 0.0 ? (std::to_string(static_cast<int>(100.0 * progress.fraction)) + "%").c_str() : "",
+              rate, rate * static_cast<double>(system.particles.n_owned), duration_text(eta).c_str());
+  if (progress.solve_ratio >= 0.0) std::printf("  ratio %.3g", progress.solve_ratio);
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+void RunOutput::stage_finished(const System& system, const StageProgress& progress, bool met) {
+  write_row(system, progress);
+  if (!root_ || quiet_) return;
+  const double elapsed = std::chrono::duration<double>(Clock::now() - stage_start_).count();
+  std::printf("stage '%s' %s after %lld steps (%.1f s)\n", progress.stage->name.c_str(),
+              met ? "done" : "stopped before its criterion", static_cast<long long>(progress.steps), elapsed);
+  std::fflush(stdout);
+}
+
+void RunOutput::run_finished(const System& system) {
+  if (!root_) return;
+  if (breaks_) breaks_->write_new(system.bonds);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - run_start_).count();
+  const auto steps = static_cast<double>(system.step - run_start_step_);
+  const double n = static_cast<double>(system.particles.n_owned);
+  std::printf("performance: %.0f spheres x %.0f steps in %.2f s = %.4g particle-steps/s; %lld rebuilds; %s\n", n,
+              steps, elapsed, elapsed > 0.0 ? n * steps / elapsed : 0.0, static_cast<long long>(system.rebuild_count()),
+              system.timers.summary().c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace ballast::io

@@ -1,0 +1,73 @@
+#pragma once
+// What a run writes while it goes: the CSV time series, the bond-break log, progress lines with
+// rate and ETA, and the closing performance summary.
+
+#include "engine/scenario/runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace ballast::io {
+
+/// Creates `dir` for a new run. A directory that already holds files is refused (naming them)
+/// unless `overwrite` is set, so no earlier result is lost without asking.
+void prepare_output_directory(const std::filesystem::path& dir, bool overwrite);
+
+/// CSV writer of one row per output step: step, time, stage, energies, counts, wall state.
+class TimeSeriesWriter {
+ public:
+  TimeSeriesWriter(const std::filesystem::path& file, const System& system);
+  ~TimeSeriesWriter();
+  TimeSeriesWriter(const TimeSeriesWriter&) = delete;
+  TimeSeriesWriter& operator=(const TimeSeriesWriter&) = delete;
+  void write(const System& system, const StageProgress& progress, const SystemStats& stats, double ratio);
+
+ private:
+  std::FILE* out_ = nullptr;
+  std::filesystem::path path_;
+};
+
+/// CSV writer of bond failures, appending the events logged since the last call.
+class BreakLogWriter {
+ public:
+  explicit BreakLogWriter(const std::filesystem::path& file);
+  ~BreakLogWriter();
+  BreakLogWriter(const BreakLogWriter&) = delete;
+  BreakLogWriter& operator=(const BreakLogWriter&) = delete;
+  void write_new(const BondStore& bonds);
+
+ private:
+  std::FILE* out_ = nullptr;
+  std::size_t written_ = 0;
+};
+
+/// The observer a `ballast run` uses: files on rank 0, progress on rank 0's stdout.
+class RunOutput final : public RunObserver {
+ public:
+  RunOutput(const spec::Scenario& scenario, const std::filesystem::path& dir, bool quiet);
+  void run_started(const System& system) override;
+  void stage_started(const System& system, const StageProgress& progress) override;
+  void step_done(const System& system, const StageProgress& progress) override;
+  void stage_finished(const System& system, const StageProgress& progress, bool met) override;
+  void run_finished(const System& system) override;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void progress_line(const System& system, const StageProgress& progress);
+  /// Reduces the statistics on every rank (collective), then rank 0 writes a row.
+  void write_row(const System& system, const StageProgress& progress);
+
+  const spec::Scenario& scenario_;
+  std::filesystem::path dir_;
+  bool quiet_;
+  bool root_ = true;
+  std::unique_ptr<TimeSeriesWriter> series_;
+  std::unique_ptr<BreakLogWriter> breaks_;
+  Clock::time_point run_start_, stage_start_, last_progress_;
+  std::int64_t run_start_step_ = 0;
+  std::int64_t stage_start_step_ = 0;
+};
+
+}  // namespace ballast::io
