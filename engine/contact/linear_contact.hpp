@@ -54,6 +54,11 @@ struct ContactResult {
   bool sliding = false;
 };
 
+/// Dashpot coefficient beta * 2 sqrt(m k) (the square root is skipped when beta is zero).
+inline double critical_part(double beta, double m, double k) {
+  return beta > 0.0 ? 2.0 * beta * std::sqrt(m * k) : 0.0;
+}
+
 /// Evaluates the linear law. `shear` is the contact's shear-force history (force on j, N): it is
 /// first rotated into the current contact plane (keeping its magnitude), then incremented by
 /// -ks * v_t * dt, then limited by mu times the normal spring force. The shear dashpot is
@@ -67,7 +72,7 @@ inline ContactResult evaluate_linear(const LinearContactLaw& law, const Vec3& n,
 
   // Normal: spring plus dashpot; critical damping coefficient 2 sqrt(m k).
   const double fn_spring = kn * overlap;
-  const double cn = 2.0 * law.beta_n * std::sqrt(m_eff * kn) + m_eff * law.gamma_n;
+  const double cn = critical_part(law.beta_n, m_eff, kn) + m_eff * law.gamma_n;
   double fn_dash = -cn * vn;
   if (law.no_tension && fn_spring + fn_dash < 0.0) fn_dash = -fn_spring;
   const double fn = fn_spring + fn_dash;
@@ -92,7 +97,7 @@ inline ContactResult evaluate_linear(const LinearContactLaw& law, const Vec3& n,
     const double stored = (shear.squaredNorm() - shear_old.squaredNorm()) / (2.0 * ks);
     out.slip_energy = std::max(work - stored, 0.0);
   } else {
-    const double cs = 2.0 * law.beta_s * std::sqrt(m_eff * ks) + m_eff * law.gamma_s;
+    const double cs = critical_part(law.beta_s, m_eff, ks) + m_eff * law.gamma_s;
     fs_dash = -cs * vt;
   }
 

@@ -79,6 +79,8 @@ void NeighborList::build(const Particles& p, double skin) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i] + skin;
     const ParticleId idi = p.id[i];
+    // Two frozen spheres exert nothing on each other that matters: leave such pairs out.
+    const bool frozen_i = p.fixity[i] == fix_all;
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, dims[2] - 1); ++z) {
       for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, dims[1] - 1); ++y) {
         const int row = (z * dims[1] + y) * dims[0];
@@ -88,7 +90,7 @@ void NeighborList::build(const Particles& p, double skin) {
         for (std::uint32_t k = start[static_cast<std::size_t>(row + x0)];
              k < start[static_cast<std::size_t>(row + x1) + 1]; ++k) {
           const std::uint32_t j = sorted[k];
-          if (p.id[j] <= idi) continue;
+          if (p.id[j] <= idi || (frozen_i && p.fixity[j] == fix_all)) continue;
           const double cut = ri + p.radius[j];
           if ((p.x[j] - xi).squaredNorm() < cut * cut) partner.push_back(j);
         }

@@ -102,6 +102,8 @@ void ScenarioRunner::run(RunObserver& observer, std::size_t first_stage) {
         choose_timestep(&stage);
       system_.advance();
       ++prog.steps;
+      if (stop_flag_ != nullptr && prog.steps % 16 == 0 && system_.reducer().any(*stop_flag_ != 0))
+        stop_requested_ = true;
 
       double fraction = -1.0;
       if (stage.steps) fraction = static_cast<double>(prog.steps) / static_cast<double>(std::max<std::int64_t>(*stage.steps, 1));

@@ -5,6 +5,7 @@
 #include "engine/scenario/spec.hpp"
 #include "engine/system/system.hpp"
 
+#include <csignal>
 #include <cstdint>
 #include <stdexcept>
 
@@ -47,8 +48,10 @@ class ScenarioRunner {
   void prepare();
   /// Runs every stage from `first_stage` on.
   void run(RunObserver& observer, std::size_t first_stage = 0);
-  /// Requests a clean stop at the end of the current step (e.g. from a signal handler).
+  /// Requests a clean stop at the end of the current step.
   void request_stop() { stop_requested_ = true; }
+  /// A flag a signal handler sets; checked every step (agreed over ranks every few steps).
+  void watch_stop_flag(const volatile std::sig_atomic_t* flag) { stop_flag_ = flag; }
   [[nodiscard]] bool stopped() const { return stop_requested_; }
 
   /// How often (steps) the solve ratio is measured for settling stages.
@@ -63,7 +66,8 @@ class ScenarioRunner {
 
   const spec::Scenario& scenario_;
   System& system_;
-  volatile bool stop_requested_ = false;
+  bool stop_requested_ = false;
+  const volatile std::sig_atomic_t* stop_flag_ = nullptr;
 };
 
 }  // namespace ballast

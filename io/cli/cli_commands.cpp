@@ -1,0 +1,142 @@
+#include "cli_commands.hpp"
+
+#include "decomposition/mpi_reducer.hpp"
+#include "engine/scenario/builder.hpp"
+#include "engine/scenario/runner.hpp"
+#include "io/input_error.hpp"
+#include "io/run_output.hpp"
+#include "io/scenario_sources.hpp"
+#include "io/scenario_yaml.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <stdexcept>
+
+namespace ballast::cli {
+namespace {
+
+constexpr const char* usage_text =
+    "usage:\n"
+    "  ballast run SCENARIO.yaml [--set key.path=value]... [--output DIR] [--overwrite] [--quiet]\n"
+    "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
+    "  ballast version\n"
+    "\n"
+    "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
+    "             --set walls.top.motion.velocity=[0,0,-0.01] (lists by index or by name)\n"
+    "  --output   output directory (default: the scenario's output.directory)\n"
+    "  --overwrite  replace the files of an earlier run in the output directory\n";
+
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int) { stop_signal = 1; }
+
+/// Options shared by the sub-commands.
+struct Options {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string output;
+  bool overwrite = false;
+  bool quiet = false;
+};
+
+Options parse_options(const std::vector<std::string>& args, bool allow_run_flags) {
+  Options o;
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](const char* flag) {
+      if (k + 1 >= args.size()) throw std::invalid_argument(std::string(flag) + " needs a value");
+      return args[++k];
+    };
+    if (a == "--set") o.overrides.push_back(value("--set"));
+    else if (a.rfind("--set=", 0) == 0) o.overrides.push_back(a.substr(6));
+    else if (allow_run_flags && a == "--output") o.output = value("--output");
+    else if (allow_run_flags && a == "--overwrite") o.overwrite = true;
+    else if (allow_run_flags && a == "--quiet") o.quiet = true;
+    else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
+    else if (o.scenario.empty()) o.scenario = a;
+    else throw std::invalid_argument("more than one scenario file given ('" + o.scenario + "', '" + a + "')");
+  }
+  if (o.scenario.empty()) throw std::invalid_argument(std::string("no scenario file given\n") + usage_text);
+  return o;
+}
+
+spec::Scenario load(const Options& o) {
+  spec::Scenario sc = io::load_scenario(o.scenario, o.overrides);
+  io::resolve_file_sources(sc);
+  return sc;
+}
+
+/// Builds the system, reporting builder errors against the scenario file.
+void build(const spec::Scenario& sc, System& system) {
+  try {
+    build_system(sc, system);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(sc.source_file + ": " + e.what());
+  }
+}
+
+int run_check(const std::vector<std::string>& args) {
+  const Options o = parse_options(args, false);
+  const spec::Scenario sc = load(o);
+  System system;
+  build(sc, system);
+  system.settings.dt = 0.0;
+  system.prepare();
+  std::printf("%s: OK: scenario '%s', %zu materials, %zu spheres, %zu walls, %zu stages, critical time step %.4g s\n",
+              sc.source_file.c_str(), sc.name.c_str(), sc.materials.size(), system.particles.n_owned,
+              system.walls.size(), sc.stages.size(), system.critical_timestep());
+  return 0;
+}
+
+int run_run(const std::vector<std::string>& args) {
+  const Options o = parse_options(args, true);
+  const mpi::MpiReducer world;
+  if (world.size() > 1) {
+    throw std::runtime_error("this build runs on one rank only; domain decomposition over " +
+                             std::to_string(world.size()) + " ranks is not available yet");
+  }
+  const spec::Scenario sc = load(o);
+  System system;
+  build(sc, system);
+  const std::string dir = o.output.empty() ? sc.output.directory : o.output;
+  if (world.rank() == 0) io::prepare_output_directory(dir, o.overwrite);
+
+  ScenarioRunner runner(sc, system);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  runner.watch_stop_flag(&stop_signal);
+  runner.prepare();
+  io::RunOutput output(sc, dir, o.quiet);
+  runner.run(output);
+  if (runner.stopped()) {
+    std::fprintf(stderr, "ballast: stopped by signal at step %lld\n", static_cast<long long>(system.step));
+    return 130;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int dispatch(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(usage_text, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "version" || args[0] == "--version") {
+    std::printf("ballast 0.1.0\n");
+    return 0;
+  }
+  try {
+    if (args[0] == "run") return run_run(args);
+    if (args[0] == "check") return run_check(args);
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "ballast: %s\n", e.what());
+    return 2;
+  } catch (const UnsafeTimestep& e) {
+    std::fprintf(stderr, "ballast: %s\n", e.what());
+    return 2;
+  }
+  std::fprintf(stderr, "ballast: unknown command '%s'\n%s", args[0].c_str(), usage_text);
+  return 2;
+}
+
+}  // namespace ballast::cli
