@@ -243,6 +243,7 @@ struct Scenario {
   std::string name;
   std::string source_file;  ///< where it came from (for messages and snapshots)
   std::string source_text;  ///< the full text it was parsed from
+  std::vector<std::string> overrides;  ///< `key.path=value` overrides applied on top, in order
   std::uint64_t seed = 1;
 
   Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();

@@ -1,0 +1,654 @@
+#include "io/scenario_yaml.hpp"
+
+#include "io/input_error.hpp"
+#include "io/yaml_overrides.hpp"
+#include "io/yaml_reader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace ballast::io {
+namespace {
+
+using yaml::Context;
+using yaml::MapReader;
+using yaml::Range;
+
+constexpr double degree = pi / 180.0;
+
+/// Names defined so far, for reference checks.
+struct Names {
+  std::vector<std::string> materials;
+  std::vector<std::string> walls;
+  std::vector<double> wall_areas;
+};
+
+std::string element_path(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string format_vec(const Vec3& v) {
+  std::ostringstream out;
+  out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+std::size_t index_of(const std::vector<std::string>& names, const std::string& name) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+// A reference to a defined name (material, wall); `what` is "material" or "wall".
+std::string read_reference(const Context& ctx, const YAML::Node& node, const std::string& path,
+                           const std::vector<std::string>& defined, const std::string& what) {
+  const std::string name = yaml::read_string(ctx, node, path);
+  if (index_of(defined, name) == defined.size()) {
+    const std::string none = defined.empty() ? " (no " + what + "s are defined)" : "";
+    ctx.fail(node, path, "unknown " + what + " '" + name + "'" + yaml::suggest(name, defined) + none);
+  }
+  return name;
+}
+
+void check_box(const MapReader& m, const Vec3& lo, const Vec3& hi) {
+  if (!(lo.array() < hi.array()).all())
+    m.fail("hi", "expected hi > lo in every component, got lo = " + format_vec(lo) +
+                     ", hi = " + format_vec(hi));
+}
+
+// A pair of material names; the order does not matter.
+std::pair<std::string, std::string> read_material_pair(const MapReader& m, const Names& names) {
+  const std::string path = m.path("materials");
+  const YAML::Node& list = yaml::require_list(m.ctx(), m.at("materials"), path, 2);
+  if (list.size() != 2)
+    m.fail("materials", "expected a list of 2 material names, got " +
+                            std::to_string(list.size()));
+  return {read_reference(m.ctx(), list[0], element_path(path, 0), names.materials, "material"),
+          read_reference(m.ctx(), list[1], element_path(path, 1), names.materials, "material")};
+}
+
+// Stiffness is given directly (kn, optional ks) or by the deformability method (emod, kratio).
+void check_stiffness_keys(const MapReader& m) {
+  const bool kn = m.has("kn"), emod = m.has("emod");
+  if (kn && emod) m.fail("emod", "give the stiffness either by kn or by emod, not both");
+  if (!kn && !emod)
+    m.fail("", "missing stiffness: give kn (and optionally ks or kratio) or emod (and kratio)");
+  if (emod && m.has("ks")) m.fail("ks", "ks cannot be combined with emod; set kratio instead");
+  if (m.has("ks") && m.has("kratio")) m.fail("kratio", "give either ks or kratio, not both");
+}
+
+void check_unique_pair(const MapReader& m, std::vector<std::pair<std::string, std::string>>& seen,
+                       const std::pair<std::string, std::string>& pair) {
+  for (const auto& [a, b] : seen) {
+    if ((a == pair.first && b == pair.second) || (a == pair.second && b == pair.first))
+      m.fail("materials", "a second entry for the material pair [" + pair.first + ", " +
+                              pair.second + "]");
+  }
+  seen.push_back(pair);
+}
+
+std::vector<spec::Material> read_materials(const Context& ctx, const YAML::Node& node,
+                                           const std::string& path, Names& names) {
+  std::vector<spec::Material> out;
+  const YAML::Node& list = yaml::require_list(ctx, node, path, 1);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const MapReader m(ctx, list[i], element_path(path, i));
+    m.allow({"name", "density"}, "a material");
+    spec::Material mat;
+    mat.name = m.string("name");
+    if (index_of(names.materials, mat.name) != names.materials.size())
+      m.fail("name", "duplicate material name '" + mat.name + "'");
+    // 0 is allowed: a wall-only material has no mass.
+    mat.density = m.number("density", Range::non_negative, "kg/m^3");
+    names.materials.push_back(mat.name);
+    out.push_back(mat);
+  }
+  return out;
+}
+
+spec::Contact read_contact(const MapReader& m, const Names& names) {
+  m.allow({"materials", "kn", "ks", "emod", "kratio", "damping_normal", "damping_shear",
+           "gamma_normal", "gamma_shear", "friction", "no_tension"},
+          "a contact");
+  spec::Contact c;
+  std::tie(c.material_a, c.material_b) = read_material_pair(m, names);
+  check_stiffness_keys(m);
+  c.kn = m.opt_number("kn", Range::positive, "N/m");
+  c.ks = m.opt_number("ks", Range::positive, "N/m");
+  c.emod = m.opt_number("emod", Range::positive, "Pa");
+  c.kratio = m.number_or("kratio", Range::positive, "", c.kratio);
+  if (m.has("damping_normal") && m.has("gamma_normal"))
+    m.fail("gamma_normal", "give either damping_normal or gamma_normal, not both");
+  if (m.has("damping_shear") && m.has("gamma_shear"))
+    m.fail("gamma_shear", "give either damping_shear or gamma_shear, not both");
+  c.damping_normal = m.number_or("damping_normal", Range::fraction, "", 0.0);
+  c.damping_shear = m.number_or("damping_shear", Range::fraction, "", 0.0);
+  c.gamma_normal = m.number_or("gamma_normal", Range::non_negative, "1/s", 0.0);
+  c.gamma_shear = m.number_or("gamma_shear", Range::non_negative, "1/s", 0.0);
+  c.friction = m.number("friction", Range::non_negative, "");
+  c.no_tension = m.boolean_or("no_tension", false);
+  return c;
+}
+
+spec::Bond read_bond(const MapReader& m, const Names& names) {
+  m.allow({"materials", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
+           "tensile_strength", "cohesion", "friction_angle_deg", "moment_factor",
+           "same_body_only"},
+          "a bond");
+  spec::Bond b;
+  std::tie(b.material_a, b.material_b) = read_material_pair(m, names);
+  check_stiffness_keys(m);
+  b.gap = m.number_or("gap", Range::non_negative, "m", 0.0);
+  b.radius_multiplier = m.number_or("radius_multiplier", Range::positive, "", 1.0);
+  b.kn = m.opt_number("kn", Range::positive, "Pa/m");
+  b.ks = m.opt_number("ks", Range::positive, "Pa/m");
+  b.emod = m.opt_number("emod", Range::positive, "Pa");
+  b.kratio = m.number_or("kratio", Range::positive, "", 1.0);
+  b.tensile_strength = m.number("tensile_strength", Range::non_negative, "Pa");
+  b.cohesion = m.number("cohesion", Range::non_negative, "Pa");
+  const double phi = m.number_or("friction_angle_deg", Range::non_negative, "degrees", 0.0);
+  if (phi >= 90.0)
+    m.fail("friction_angle_deg", "expected a friction angle below 90 degrees, got " +
+                                     yaml::describe(*m.find("friction_angle_deg")));
+  b.friction_angle = phi * degree;
+  b.moment_factor = m.number_or("moment_factor", Range::fraction, "", 1.0);
+  b.same_body_only = m.boolean_or("same_body_only", true);
+  return b;
+}
+
+std::vector<spec::SievePoint> read_psd(const Context& ctx, const YAML::Node& node,
+                                       const std::string& path) {
+  const YAML::Node& list = yaml::require_list(ctx, node, path, 2);
+  std::vector<spec::SievePoint> psd;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const MapReader m(ctx, list[i], element_path(path, i));
+    m.allow({"size", "passing"}, "a sieve point");
+    spec::SievePoint p;
+    p.size = m.number("size", Range::positive, "m");
+    p.percent_passing = m.number("passing", Range::non_negative, "percent");
+    if (p.percent_passing > 100.0)
+      m.fail("passing", "expected a percentage in [0, 100], got " + yaml::describe(*m.find("passing")));
+    if (!psd.empty() && p.size <= psd.back().size)
+      m.fail("size", "sieve sizes must increase down the list");
+    if (!psd.empty() && p.percent_passing < psd.back().percent_passing)
+      m.fail("passing", "percent passing must not decrease as the size increases");
+    psd.push_back(p);
+  }
+  if (psd.back().percent_passing != 100.0)
+    ctx.fail(list[list.size() - 1], element_path(path, list.size() - 1),
+             "the largest sieve size must have 100 percent passing");
+  return psd;
+}
+
+spec::ExplicitSource read_explicit(const MapReader& m, const spec::SphereState& state) {
+  spec::ExplicitSource src;
+  const std::string path = m.path("spheres");
+  const YAML::Node& list = yaml::require_list(m.ctx(), m.at("spheres"), path, 1);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const MapReader s(m.ctx(), list[i], element_path(path, i));
+    s.allow({"position", "radius", "velocity", "angular_velocity", "body", "fixity"}, "a sphere");
+    spec::ExplicitSphere sphere;
+    sphere.position = s.vec3("position", "m");
+    sphere.radius = s.number("radius", Range::positive, "m");
+    // Per-sphere values default to the source's.
+    sphere.velocity = s.vec3_or("velocity", "m/s", state.velocity);
+    sphere.angular_velocity = s.vec3_or("angular_velocity", "rad/s", state.angular_velocity);
+    sphere.body = s.integer_or("body", -1, -1);
+    sphere.fixity = s.fixity_or("fixity", state.fixity);
+    src.spheres.push_back(sphere);
+  }
+  return src;
+}
+
+spec::LatticeSource read_lattice(const MapReader& m) {
+  spec::LatticeSource src;
+  if (m.has("kind"))
+    src.kind = static_cast<spec::LatticeSource::Kind>(m.choice("kind", {"cubic", "hexagonal"}));
+  src.lo = m.vec3("lo", "m");
+  src.hi = m.vec3("hi", "m");
+  check_box(m, src.lo, src.hi);
+  src.radius = m.number("radius", Range::positive, "m");
+  src.spacing = m.number_or("spacing", Range::non_negative, "m", 0.0);
+  if (src.spacing > 0.0 && src.spacing < 2.0 * src.radius)
+    m.fail("spacing", "a spacing below 2 * radius would overlap the spheres");
+  if (((src.hi - src.lo).array() < 2.0 * src.radius).any())
+    m.fail("radius", "the lattice box is smaller than one sphere");
+  return src;
+}
+
+spec::RandomSource read_random(const MapReader& m) {
+  spec::RandomSource src;
+  src.lo = m.vec3("lo", "m");
+  src.hi = m.vec3("hi", "m");
+  check_box(m, src.lo, src.hi);
+  if (m.has("psd")) src.psd = read_psd(m.ctx(), m.at("psd"), m.path("psd"));
+  // With a PSD the radius bounds default to its smallest and largest sieve sizes.
+  const bool need_radii = src.psd.empty();
+  src.radius_min = need_radii ? m.number("radius_min", Range::positive, "m")
+                              : m.number_or("radius_min", Range::positive, "m",
+                                            0.5 * src.psd.front().size);
+  src.radius_max = need_radii ? m.number("radius_max", Range::positive, "m")
+                              : m.number_or("radius_max", Range::positive, "m",
+                                            0.5 * src.psd.back().size);
+  if (src.radius_max < src.radius_min)
+    m.fail("radius_max", "radius_max must not be smaller than radius_min");
+  if (m.has("porosity") == m.has("count"))
+    m.fail(m.has("count") ? "count" : "", "give exactly one of porosity or count");
+  src.porosity = m.opt_number("porosity", Range::open_fraction, "");
+  src.count = m.opt_integer("count", 1);
+  src.max_attempts = m.integer_or("max_attempts", 1, src.max_attempts);
+  return src;
+}
+
+spec::LammpsDataSource read_lammps(const MapReader& m, const Names& names) {
+  spec::LammpsDataSource src;
+  src.file = m.ctx().resolve_path(m.string("file"));
+  const MapReader types(m.ctx(), m.at("types"), m.path("types"));
+  if (types.entries().empty()) m.fail("types", "expected at least one 'type: material' entry");
+  for (const auto& entry : types.entries()) {
+    const std::string path = types.path(entry.key);
+    const std::int64_t type = yaml::read_integer(m.ctx(), entry.key_node, path, 1);
+    if (type > INT_MAX) m.ctx().fail(entry.key_node, path, "LAMMPS atom type out of range");
+    src.type_material.emplace_back(
+        static_cast<int>(type),
+        read_reference(m.ctx(), entry.value, path, names.materials, "material"));
+  }
+  if (m.has("frozen_types")) {
+    const std::string path = m.path("frozen_types");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("frozen_types"), path, 0);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::int64_t type = yaml::read_integer(m.ctx(), list[i], element_path(path, i), 1);
+      const bool mapped = std::any_of(src.type_material.begin(), src.type_material.end(),
+                                      [&](const auto& tm) { return tm.first == type; });
+      if (!mapped)
+        m.ctx().fail(list[i], element_path(path, i),
+                     "frozen type " + std::to_string(type) + " is not mapped in 'types'");
+      src.frozen_types.push_back(static_cast<int>(type));
+    }
+  }
+  src.read_velocities = m.boolean_or("read_velocities", true);
+  return src;
+}
+
+spec::ParticleSource read_source(const MapReader& m, const Names& names) {
+  static const std::vector<std::string> kinds{"explicit", "lattice", "random", "lammps_data"};
+  const std::size_t kind = m.choice("type", kinds);
+  const std::string what = "particle type '" + kinds[kind] + "'";
+  switch (kind) {
+    case 0:
+      m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "spheres"}, what);
+      break;
+    case 1:
+      m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "kind", "lo", "hi",
+               "radius", "spacing"},
+              what);
+      break;
+    case 2:
+      m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "lo", "hi",
+               "radius_min", "radius_max", "psd", "porosity", "count", "max_attempts"},
+              what);
+      break;
+    default:
+      m.allow({"type", "velocity", "angular_velocity", "fixity", "file", "types", "frozen_types",
+               "read_velocities"},
+              what);
+  }
+  spec::ParticleSource src;
+  if (kind != 3)
+    src.material = read_reference(m.ctx(), m.at("material"), m.path("material"), names.materials,
+                                  "material");
+  src.state.velocity = m.vec3_or("velocity", "m/s", Vec3::Zero());
+  src.state.angular_velocity = m.vec3_or("angular_velocity", "rad/s", Vec3::Zero());
+  src.state.fixity = m.fixity_or("fixity", 0);
+  switch (kind) {
+    case 0: src.kind = read_explicit(m, src.state); break;
+    case 1: src.kind = read_lattice(m); break;
+    case 2: src.kind = read_random(m); break;
+    default: src.kind = read_lammps(m, names);
+  }
+  return src;
+}
+
+// A planar, convex polygon with its vertices in order (either winding).
+spec::PolygonGeometry read_polygon(const MapReader& m) {
+  spec::PolygonGeometry g;
+  const std::string path = m.path("vertices");
+  const YAML::Node& list = yaml::require_list(m.ctx(), m.at("vertices"), path, 3);
+  for (std::size_t i = 0; i < list.size(); ++i)
+    g.vertices.push_back(yaml::read_vec3(m.ctx(), list[i], element_path(path, i), "m"));
+  const std::size_t n = g.vertices.size();
+  Vec3 area = Vec3::Zero();  // Newell's method: twice the vector area
+  double extent = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    area += g.vertices[i].cross(g.vertices[(i + 1) % n]);
+    extent = std::max(extent, (g.vertices[i] - g.vertices[0]).norm());
+  }
+  if (!(area.norm() > 1e-12 * extent * extent))
+    m.fail("vertices", "the polygon has no area (vertices coincide or are collinear)");
+  const Vec3 normal = area.normalized();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& a = g.vertices[i];
+    const Vec3& b = g.vertices[(i + 1) % n];
+    const Vec3& c = g.vertices[(i + 2) % n];
+    if (std::abs((a - g.vertices[0]).dot(normal)) > 1e-9 * extent)
+      m.fail("vertices", "the polygon is not planar (vertex " + std::to_string(i) + ")");
+    if ((b - a).cross(c - b).dot(normal) < -1e-12 * extent * extent)
+      m.fail("vertices", "the polygon is not convex, or its vertices are not in order");
+  }
+  return g;
+}
+
+spec::WallGeometry read_geometry(const MapReader& m, std::size_t kind) {
+  switch (kind) {
+    case 0: return spec::PlaneGeometry{m.vec3("point", "m"), m.direction("normal")};
+    case 1: return read_polygon(m);
+    case 2:
+      return spec::MeshGeometry{m.ctx().resolve_path(m.string("file")),
+                                m.number_or("scale", Range::positive, "", 1.0),
+                                m.vec3_or("offset", "m", Vec3::Zero())};
+    case 3: {
+      spec::BoxGeometry g{m.vec3("lo", "m"), m.vec3("hi", "m")};
+      check_box(m, g.lo, g.hi);
+      return g;
+    }
+    case 4:
+      return spec::DiscGeometry{m.vec3("center", "m"), m.direction("axis"),
+                                m.number("radius", Range::positive, "m")};
+    case 5:
+      return spec::ConeGeometry{m.vec3("apex", "m"), m.direction("axis"),
+                                m.number("radius", Range::positive, "m"),
+                                m.number("height", Range::positive, "m"),
+                                m.boolean_or("capped", true)};
+    default:
+      return spec::CylinderGeometry{m.vec3("base", "m"), m.direction("axis"),
+                                    m.number("radius", Range::positive, "m"),
+                                    m.number("height", Range::positive, "m")};
+  }
+}
+
+// `wall_area` is the default servo area (the wall's own area, 0 if it has none).
+spec::WallMotion read_motion(const MapReader& m, double wall_area) {
+  using Kind = spec::WallMotion::Kind;
+  static const std::vector<std::string> kinds{"fixed", "velocity", "sinusoid", "servo"};
+  spec::WallMotion w;
+  w.kind = static_cast<Kind>(m.choice("type", kinds));
+  const std::string what = "motion type '" + kinds[static_cast<std::size_t>(w.kind)] + "'";
+  switch (w.kind) {
+    case Kind::fixed: m.allow({"type"}, what); break;
+    case Kind::velocity:
+      m.allow({"type", "velocity"}, what);
+      w.velocity = m.vec3("velocity", "m/s");
+      break;
+    case Kind::sinusoid:
+      m.allow({"type", "velocity", "direction", "amplitude", "frequency", "phase_deg"}, what);
+      w.velocity = m.vec3_or("velocity", "m/s", Vec3::Zero());
+      w.direction = m.direction("direction");
+      w.amplitude = m.number("amplitude", Range::non_negative, "m/s");
+      w.frequency = m.number("frequency", Range::positive, "Hz");
+      w.phase = m.number_or("phase_deg", Range::any, "degrees", 0.0) * degree;
+      break;
+    case Kind::servo:
+      m.allow({"type", "direction", "target_force", "target_stress", "area", "gain", "max_speed",
+               "cyclic_amplitude", "cyclic_frequency"},
+              what);
+      w.direction = m.direction("direction");
+      if (m.has("target_force") == m.has("target_stress"))
+        m.fail(m.has("target_stress") ? "target_stress" : "",
+               "give exactly one of target_force or target_stress");
+      w.target_force = m.opt_number("target_force", Range::non_negative, "N");
+      w.target_stress = m.opt_number("target_stress", Range::non_negative, "Pa");
+      w.area = m.number_or("area", Range::non_negative, "m^2", wall_area);
+      if (w.target_stress && !(w.area > 0.0))
+        m.fail("area", "a stress target needs a positive area (here or on the wall)");
+      w.gain = m.number_or("gain", Range::non_negative, "m/(N s)", 0.0);
+      w.max_speed = m.number_or("max_speed", Range::non_negative, "m/s", 0.0);
+      w.cyclic_amplitude = m.number_or("cyclic_amplitude", Range::non_negative,
+                                       w.target_force ? "N" : "Pa", 0.0);
+      w.cyclic_frequency = m.number_or("cyclic_frequency", Range::non_negative, "Hz", 0.0);
+      if (w.cyclic_amplitude > 0.0 && !(w.cyclic_frequency > 0.0))
+        m.fail("cyclic_frequency", "a cyclic_amplitude needs a positive cyclic_frequency");
+      break;
+  }
+  return w;
+}
+
+spec::Wall read_wall(const MapReader& m, Names& names) {
+  static const std::vector<std::string> kinds{"plane", "polygon", "mesh", "box",
+                                              "disc", "cone", "cylinder"};
+  const std::size_t kind = m.choice("type", kinds);
+  const std::string what = "wall type '" + kinds[kind] + "'";
+  switch (kind) {
+    case 0: m.allow({"name", "material", "type", "area", "motion", "point", "normal"}, what); break;
+    case 1: m.allow({"name", "material", "type", "area", "motion", "vertices"}, what); break;
+    case 2:
+      m.allow({"name", "material", "type", "area", "motion", "file", "scale", "offset"}, what);
+      break;
+    case 3: m.allow({"name", "material", "type", "area", "motion", "lo", "hi"}, what); break;
+    case 4:
+      m.allow({"name", "material", "type", "area", "motion", "center", "axis", "radius"}, what);
+      break;
+    case 5:
+      m.allow({"name", "material", "type", "area", "motion", "apex", "axis", "radius", "height",
+               "capped"},
+              what);
+      break;
+    default:
+      m.allow({"name", "material", "type", "area", "motion", "base", "axis", "radius", "height"},
+              what);
+  }
+  spec::Wall w;
+  w.name = m.string("name");
+  if (index_of(names.walls, w.name) != names.walls.size())
+    m.fail("name", "duplicate wall name '" + w.name + "'");
+  w.material = read_reference(m.ctx(), m.at("material"), m.path("material"), names.materials,
+                              "material");
+  w.geometry = read_geometry(m, kind);
+  w.area = m.number_or("area", Range::non_negative, "m^2", 0.0);
+  if (m.has("motion")) w.motion = read_motion(MapReader(m.ctx(), m.at("motion"), m.path("motion")), w.area);
+  names.walls.push_back(w.name);
+  names.wall_areas.push_back(w.area);
+  return w;
+}
+
+spec::Stage read_stage(const MapReader& m, const Names& names, bool have_bonds,
+                       std::vector<std::string>& stage_names) {
+  m.allow({"name", "steps", "duration", "solve_ratio", "travel", "max_steps", "wall_motion",
+           "install_bonds", "zero_velocities", "local_damping", "gravity"},
+          "a stage");
+  spec::Stage st;
+  st.name = m.string("name");
+  if (index_of(stage_names, st.name) != stage_names.size())
+    m.fail("name", "duplicate stage name '" + st.name + "'");
+  stage_names.push_back(st.name);
+  st.steps = m.opt_integer("steps", 1);
+  st.duration = m.opt_number("duration", Range::positive, "s");
+  st.solve_ratio = m.opt_number("solve_ratio", Range::positive, "");
+  if (m.has("travel")) {
+    const MapReader t(m.ctx(), m.at("travel"), m.path("travel"));
+    t.allow({"wall", "distance"}, "a wall travel");
+    spec::WallTravel travel;
+    travel.wall = read_reference(m.ctx(), t.at("wall"), t.path("wall"), names.walls, "wall");
+    travel.distance = t.number("distance", Range::positive, "m");
+    st.travel = travel;
+  }
+  if (!st.steps && !st.duration && !st.solve_ratio && !st.travel)
+    m.fail("", "stage '" + st.name +
+                   "' has no end criterion; give steps, duration, solve_ratio or travel");
+  st.max_steps = m.integer_or("max_steps", 0, 0);
+  if (m.has("wall_motion")) {
+    const MapReader motions(m.ctx(), m.at("wall_motion"), m.path("wall_motion"));
+    for (const auto& entry : motions.entries()) {
+      const std::string path = motions.path(entry.key);
+      read_reference(m.ctx(), entry.key_node, path, names.walls, "wall");
+      const double area = names.wall_areas[index_of(names.walls, entry.key)];
+      st.wall_motion.emplace_back(entry.key, read_motion(MapReader(m.ctx(), entry.value, path), area));
+    }
+  }
+  st.install_bonds = m.boolean_or("install_bonds", false);
+  if (st.install_bonds && !have_bonds)
+    m.fail("install_bonds", "install_bonds is true but the scenario defines no bonds");
+  st.zero_velocities = m.boolean_or("zero_velocities", false);
+  st.local_damping = m.opt_number("local_damping", Range::fraction_open, "");
+  if (m.has("gravity")) st.gravity = m.vec3("gravity", "m/s^2");
+  return st;
+}
+
+void read_domain(const MapReader& top, spec::Scenario& s) {
+  const MapReader m(top.ctx(), top.at("domain"), top.path("domain"));
+  m.allow({"lo", "hi", "periodic"}, "the domain");
+  s.domain_lo = m.vec3("lo", "m");
+  s.domain_hi = m.vec3("hi", "m");
+  check_box(m, s.domain_lo, s.domain_hi);
+  if (m.has("periodic")) {
+    const std::string path = m.path("periodic");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("periodic"), path, 3);
+    if (list.size() != 3) m.fail("periodic", "expected a list of 3 booleans (x, y, z)");
+    for (std::size_t i = 0; i < 3; ++i)
+      s.periodic[i] = yaml::read_bool(m.ctx(), list[i], element_path(path, i));
+  }
+}
+
+void read_timestep(const MapReader& top, spec::Scenario& s) {
+  if (!top.has("timestep")) return;
+  const MapReader m(top.ctx(), top.at("timestep"), top.path("timestep"));
+  m.allow({"fixed", "safety", "allow_above_critical"}, "the timestep");
+  if (m.has("fixed") && m.has("safety"))
+    m.fail("safety", "give either a fixed step or a safety factor, not both");
+  s.timestep.fixed = m.opt_number("fixed", Range::positive, "s");
+  s.timestep.safety = m.number_or("safety", Range::positive, "", s.timestep.safety);
+  s.timestep.allow_above_critical = m.boolean_or("allow_above_critical", false);
+  if (s.timestep.safety > 1.0 && !s.timestep.allow_above_critical)
+    m.fail("safety", "a safety factor above 1 exceeds the critical step; set "
+                     "allow_above_critical: true if that is intended");
+}
+
+void read_mass_scaling(const MapReader& top, spec::Scenario& s) {
+  if (!top.has("mass_scaling")) return;
+  const MapReader m(top.ctx(), top.at("mass_scaling"), top.path("mass_scaling"));
+  m.allow({"factor", "target_step"}, "mass scaling");
+  if (m.has("factor") && m.has("target_step"))
+    m.fail("target_step", "give either a factor or a target_step, not both");
+  s.mass_scaling.factor = m.number_or("factor", Range::positive, "", 1.0);
+  s.mass_scaling.target_step = m.opt_number("target_step", Range::positive, "s");
+}
+
+void read_output(const MapReader& top, spec::Scenario& s) {
+  if (!top.has("output")) return;
+  const MapReader m(top.ctx(), top.at("output"), top.path("output"));
+  m.allow({"directory", "timeseries_every", "breaks", "progress_seconds"}, "the output");
+  s.output.directory = m.string_or("directory", s.output.directory);
+  s.output.timeseries_every = m.integer_or("timeseries_every", 1, s.output.timeseries_every);
+  s.output.breaks = m.boolean_or("breaks", s.output.breaks);
+  s.output.progress_seconds =
+      m.number_or("progress_seconds", Range::non_negative, "s", s.output.progress_seconds);
+}
+
+// Calls `read(element_reader)` for each mapping in the optional list at `key`.
+template <class Read>
+void for_each_mapping(const MapReader& top, std::string_view key, std::size_t min_size, Read read) {
+  if (!top.has(key)) {
+    if (min_size > 0) (void)top.at(key);  // reports the missing key
+    return;
+  }
+  const std::string path = top.path(key);
+  const YAML::Node& list = yaml::require_list(top.ctx(), top.at(key), path, min_size);
+  for (std::size_t i = 0; i < list.size(); ++i) read(MapReader(top.ctx(), list[i], element_path(path, i)));
+}
+
+spec::Scenario read_scenario(const Context& ctx, const YAML::Node& root) {
+  const MapReader top(ctx, root, "");
+  top.allow({"name", "seed", "domain", "gravity", "timestep", "mass_scaling", "local_damping",
+             "skin", "materials", "contacts", "bonds", "particles", "walls", "stages", "output"},
+            "a scenario");
+  spec::Scenario s;
+  s.name = top.string("name");
+  s.seed = static_cast<std::uint64_t>(top.integer_or("seed", 0, 1));
+  read_domain(top, s);
+  s.gravity = top.vec3_or("gravity", "m/s^2", Vec3::Zero());
+  read_timestep(top, s);
+  read_mass_scaling(top, s);
+  s.local_damping = top.number_or("local_damping", Range::fraction_open, "", 0.0);
+  s.skin = top.number_or("skin", Range::non_negative, "m", 0.0);
+
+  Names names;
+  s.materials = read_materials(ctx, top.at("materials"), top.path("materials"), names);
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for_each_mapping(top, "contacts", 0, [&](const MapReader& m) {
+    s.contacts.push_back(read_contact(m, names));
+    check_unique_pair(m, pairs, {s.contacts.back().material_a, s.contacts.back().material_b});
+  });
+  pairs.clear();
+  for_each_mapping(top, "bonds", 0, [&](const MapReader& m) {
+    s.bonds.push_back(read_bond(m, names));
+    check_unique_pair(m, pairs, {s.bonds.back().material_a, s.bonds.back().material_b});
+  });
+  for_each_mapping(top, "particles", 0,
+                   [&](const MapReader& m) { s.particles.push_back(read_source(m, names)); });
+  for_each_mapping(top, "walls", 0,
+                   [&](const MapReader& m) { s.walls.push_back(read_wall(m, names)); });
+  std::vector<std::string> stage_names;
+  for_each_mapping(top, "stages", 1, [&](const MapReader& m) {
+    s.stages.push_back(read_stage(m, names, !s.bonds.empty(), stage_names));
+  });
+  read_output(top, s);
+  return s;
+}
+
+[[noreturn]] void throw_yaml_error(const std::string& file, const YAML::Exception& e) {
+  const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
+  const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
+  throw InputError(file, "", line, column, "invalid YAML: " + e.msg);
+}
+
+}  // namespace
+
+spec::Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name,
+                              const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    const std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
+    if (docs.size() > 1) {
+      const YAML::Mark mark = docs[1].Mark();
+      throw InputError(file_name, "", mark.is_null() ? 0 : mark.line + 1,
+                       mark.is_null() ? 0 : mark.column + 1,
+                       "expected one YAML document, found " + std::to_string(docs.size()));
+    }
+    if (!docs.empty()) root.reset(docs.front());
+  } catch (const YAML::Exception& e) {
+    throw_yaml_error(file_name, e);
+  }
+  try {
+    const Context ctx(file_name, apply_overrides(root, overrides, file_name));
+    spec::Scenario s = read_scenario(ctx, root);
+    s.source_file = file_name;
+    s.source_text = yaml_text;
+    s.overrides = overrides;
+    return s;
+  } catch (const YAML::Exception& e) {
+    // The readers check node kinds first; this only guards against a yaml-cpp surprise.
+    throw_yaml_error(file_name, e);
+  }
+}
+
+spec::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw InputError(path, "", 0, 0, "cannot read the scenario file: no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "", 0, 0, "cannot read the scenario file: not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw InputError(path, "", 0, 0, std::string("cannot open the scenario file: ") +
+                                         std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", 0, 0, "error while reading the scenario file");
+  return parse_scenario(text.str(), path, overrides);
+}
+
+}  // namespace ballast::io
