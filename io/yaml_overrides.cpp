@@ -71,10 +71,8 @@ std::string join(const std::vector<std::string>& parts, std::size_t count) {
 void apply_one(YAML::Node& root, const Override& ov, const YAML::Node& value,
                const std::string& file_name, std::vector<OverrideOrigin>& origins) {
   const std::string dotted = join(ov.components, ov.components.size());
-  auto fail = [&](std::size_t i, const std::string& problem) {
-    throw InputError(file_name, dotted, 0, 0,
-                     "override '" + ov.text + "': " + problem + " (at '" +
-                         join(ov.components, i + 1) + "')");
+  auto fail = [&](const std::string& problem) {
+    throw InputError(file_name, dotted, 0, 0, "override '" + ov.text + "': " + problem);
   };
   YAML::Node current;
   current.reset(root);  // reset rebinds; operator= would overwrite the tree
@@ -95,12 +93,12 @@ void apply_one(YAML::Node& root, const Override& ov, const YAML::Node& value,
       } else if (child) {
         current.reset(*child);
       } else {
-        fail(i, "no key '" + comp + "' in '" + parent + "'");
+        fail("no key '" + comp + "' in '" + parent + "'");
       }
     } else if (current.IsSequence()) {
       const auto index = find_element(current, comp);
       if (!index) {
-        fail(i, "no element '" + comp + "' in list '" + parent + "' of " +
+        fail("no element '" + comp + "' in list '" + parent + "' of " +
                     std::to_string(current.size()) +
                     " (give an index from 0 or the name of an element)");
       }
@@ -111,7 +109,7 @@ void apply_one(YAML::Node& root, const Override& ov, const YAML::Node& value,
         current.reset(element);
       }
     } else {
-      fail(i, "'" + parent + "' is not a mapping or a list, so it has no '" + comp + "'");
+      fail("'" + parent + "' is not a mapping or a list, so it has no '" + comp + "'");
     }
   }
   collect(value, ov.text, origins, 0);
