@@ -242,6 +242,8 @@ spec::RandomSource read_random(const MapReader& m) {
   src.porosity = m.opt_number("porosity", Range::open_fraction, "");
   src.count = m.opt_integer("count", 1);
   src.max_attempts = m.integer_or("max_attempts", 1, src.max_attempts);
+  src.allow_overlap = m.boolean_or("allow_overlap", false);
+  if (!src.psd.empty() && !src.porosity) m.fail("count", "a size distribution ('psd') needs a target porosity");
   return src;
 }
 
@@ -290,7 +292,7 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
       break;
     case 2:
       m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "lo", "hi",
-               "radius_min", "radius_max", "psd", "porosity", "count", "max_attempts"},
+               "radius_min", "radius_max", "psd", "porosity", "count", "max_attempts", "allow_overlap"},
               what);
       break;
     default:
