@@ -223,6 +223,13 @@ void build_system(const spec::Scenario& sc, System& sys) {
       }
     }();
     sys.walls.emplace_back(w.name, material_index(sys, w.material, key + ".material"), std::move(g), w.area);
+    if (const auto* plane = std::get_if<spec::PlaneGeometry>(&w.geometry)) {
+      sys.walls.back().set_axis(plane->normal);
+    } else if (w.motion.kind == spec::WallMotion::Kind::velocity && w.motion.velocity.norm() > 0.0) {
+      sys.walls.back().set_axis(w.motion.velocity);
+    } else {
+      sys.walls.back().set_axis(w.motion.direction);
+    }
     try {
       sys.walls.back().set_drive(make_drive(w.motion, w.area, 0.0));
     } catch (const std::exception& e) {

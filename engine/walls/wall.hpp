@@ -51,8 +51,12 @@ class Wall {
 
   /// Force along the drive direction with which the spheres resist the wall, N.
   [[nodiscard]] double resisting_force() const { return -force.dot(drive_.direction); }
-  /// Normal stress on the wall along the drive direction, Pa (0 without an area).
-  [[nodiscard]] double stress() const { return area_ > 0.0 ? resisting_force() / area_ : 0.0; }
+  /// Unit vector from the wall into the spheres it loads (a plane's normal; otherwise set by the
+  /// builder from the wall's motion). Stress reports use it.
+  void set_axis(const Vec3& axis) { axis_ = axis.normalized(); }
+  [[nodiscard]] const Vec3& axis() const { return axis_; }
+  /// Compressive normal stress the spheres put on the wall along its axis, Pa (0 without area).
+  [[nodiscard]] double stress() const { return area_ > 0.0 ? -force.dot(axis_) / area_ : 0.0; }
 
   /// Chooses the velocity for the coming step from the drive (uses `force` of the last step).
   void update_velocity(double time, double dt);
@@ -68,6 +72,7 @@ class Wall {
   WallGeometry geometry_;
   double area_;
   WallDrive drive_;
+  Vec3 axis_ = Vec3::UnitZ();
   Vec3 velocity_ = Vec3::Zero();
   Vec3 displacement_ = Vec3::Zero();
   Vec3 at_rebuild_ = Vec3::Zero();
