@@ -63,7 +63,7 @@ inline double critical_part(double beta, double m, double k) {
 /// first rotated into the current contact plane (keeping its magnitude), then incremented by
 /// -ks * v_t * dt, then limited by mu times the normal spring force. The shear dashpot is
 /// inactive while sliding (PFC's rule).
-inline ContactResult evaluate_linear(const LinearContactLaw& law, const Vec3& n, double overlap,
+[[gnu::always_inline]] inline ContactResult evaluate_linear(const LinearContactLaw& law, const Vec3& n, double overlap,
                                      const Vec3& v_rel, double m_eff, double kn, double ks,
                                      double dt, Vec3& shear) {
   ContactResult out;

@@ -19,6 +19,12 @@ ContactKey pair_key(ParticleId a, ParticleId b) {
 
 }  // namespace
 
+double System::effective_mass(double inv_sum, std::size_t i, std::size_t j) const {
+  // Both partners fixed in translation (but not fully frozen): fall back to the physical pair.
+  if (inv_sum > 0.0) [[likely]] return 1.0 / inv_sum;
+  return 1.0 / (particles.inv_mass[i] + particles.inv_mass[j]);
+}
+
 System::System() : halo_(&serial_halo_) {}
 
 double System::ghost_cutoff() const {
@@ -29,15 +35,6 @@ double System::ghost_cutoff() const {
   double bond_reach = 0.0;
   for (const auto& law : laws.bond_laws) bond_reach = std::max(bond_reach, law.gap);
   return 2.0 * rmax + settings.skin + bond_reach;
-}
-
-double System::effective_mass(std::size_t i, std::size_t j) const {
-  const Particles& p = particles;
-  const double mi = 1.0 / p.inv_mass[i];
-  const double mj = 1.0 / p.inv_mass[j];
-  if (translation_fixed(p.fixity[i])) return mj;
-  if (translation_fixed(p.fixity[j])) return mi;
-  return mi * mj / (mi + mj);
 }
 
 void System::prepare() {
@@ -110,6 +107,9 @@ void System::rebuild() {
   neighbors_.build(particles, settings.skin);
   restore_history();
   map_ids();
+  contact_inv_mass_.resize(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    contact_inv_mass_[i] = translation_fixed(particles.fixity[i]) ? 0.0 : particles.inv_mass[i];
   find_wall_candidates();
 
   x_at_rebuild_.assign(particles.x.begin(), particles.x.begin() + static_cast<std::ptrdiff_t>(particles.n_owned));
@@ -237,10 +237,12 @@ void System::compute_contacts() {
   double dash = 0.0;
   const auto& first = neighbors_.first;
   const auto& partner = neighbors_.partner;
+  const double* inv_m = contact_inv_mass_.data();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     const MaterialIndex mi = p.material[i];
+    const double inv_mi = inv_m[i];
     for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
       const Vec3 d = p.x[j] - xi;
@@ -254,7 +256,7 @@ void System::compute_contacts() {
       const LinearContactLaw* law = laws.contact(mi, p.material[j]);
       if (law == nullptr) continue;
       const double r = std::sqrt(r2);
-      const Vec3 nrm = d / r;
+      const Vec3 nrm = d * (1.0 / r);
       const double overlap = rsum - r;
       const double arm_i = ri - 0.5 * overlap;
       const double arm_j = p.radius[j] - 0.5 * overlap;
@@ -263,7 +265,7 @@ void System::compute_contacts() {
       const double kn = law->normal_stiffness(ri, p.radius[j]);
       const double ks = law->shear_stiffness(ri, p.radius[j]);
       const ContactResult res =
-          evaluate_linear(*law, nrm, overlap, v_rel, effective_mass(i, j), kn, ks, dt, pair_shear_[k]);
+          evaluate_linear(*law, nrm, overlap, v_rel, effective_mass(inv_mi + inv_m[j], i, j), kn, ks, dt, pair_shear_[k]);
       pair_fn_[k] = res.normal_force;
       p.f[j] += res.force;
       p.f[i] -= res.force;

@@ -164,7 +164,8 @@ class System {
   void find_wall_candidates();
   void map_ids();
   [[nodiscard]] double ghost_cutoff() const;
-  [[nodiscard]] double effective_mass(std::size_t i, std::size_t j) const;
+  /// Contact effective mass from the summed contact inverse masses of spheres i and j.
+  [[nodiscard]] double effective_mass(double inv_sum, std::size_t i, std::size_t j) const;
 
   SerialHalo serial_halo_;
   Halo* halo_ = nullptr;
@@ -176,6 +177,9 @@ class System {
   ContactHistory saved_wall_contacts_{3};
   IdMap ids_;
   std::vector<Vec3> x_at_rebuild_;
+  /// Inverse inertial mass for contact effective masses: 0 for spheres fixed in translation, so
+  /// m_eff = 1 / (a_i + a_j) is the free partner's mass (LAMMPS' rule for frozen spheres).
+  std::vector<double> contact_inv_mass_;
   std::vector<std::size_t> order_;
   Particles sort_scratch_;
   std::int64_t rebuilds_ = 0;
