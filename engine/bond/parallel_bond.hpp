@@ -36,7 +36,8 @@ struct ParallelBondLaw {
   }
 };
 
-/// Section and strength of one installed bond (copied per bond so strengths may vary).
+/// Section and strength of one installed bond (copied per bond so strengths may vary), with the
+/// section constants the update needs precomputed (set them through make()).
 struct BondSection {
   double radius = 0.0;  ///< rbar, m
   double kn = 0.0;      ///< Pa/m
@@ -45,10 +46,27 @@ struct BondSection {
   double cohesion = 0.0;
   double tan_phi = 0.0;
   double beta = 1.0;
+  // Derived: A = pi rbar^2, I = pi rbar^4 / 4, J = pi rbar^4 / 2 and the stiffness products.
+  double kn_area = 0.0, ks_area = 0.0, ks_polar = 0.0, kn_inertia = 0.0;
+  double inv_area = 0.0, r_over_inertia = 0.0, r_over_polar = 0.0;
 
   [[nodiscard]] double area() const { return pi * radius * radius; }
   [[nodiscard]] double inertia() const { return 0.25 * pi * radius * radius * radius * radius; }
   [[nodiscard]] double polar() const { return 0.5 * pi * radius * radius * radius * radius; }
+
+  /// A section with its derived constants.
+  static BondSection make(double radius, double kn, double ks, double sigma_c, double cohesion,
+                          double tan_phi, double beta) {
+    BondSection s{radius, kn, ks, sigma_c, cohesion, tan_phi, beta};
+    s.kn_area = kn * s.area();
+    s.ks_area = ks * s.area();
+    s.ks_polar = ks * s.polar();
+    s.kn_inertia = kn * s.inertia();
+    s.inv_area = 1.0 / s.area();
+    s.r_over_inertia = radius / s.inertia();
+    s.r_over_polar = radius / s.polar();
+    return s;
+  }
 };
 
 /// Accumulated state of a bond: forces and moments on j, in the current contact plane.
@@ -84,12 +102,9 @@ inline void rotate_into_plane(Vec3& v, const Vec3& n) {
 /// relative angular velocity `w_rel` (both of j minus i), then checks strength:
 ///   sigma = fn/A + beta |Mb| rbar / I,  tau = |Fs|/A + beta |Mt| rbar / J,
 /// tension failure if sigma >= sigma_c, else shear failure if tau >= c - (fn/A) tan(phi).
-inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n, const Vec3& v_rel,
-                                         const Vec3& w_rel, double dt, BondState& st) {
-  const double area = s.area();
-  const double inertia = s.inertia();
-  const double polar = s.polar();
-
+[[gnu::always_inline]] inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n,
+                                                                const Vec3& v_rel, const Vec3& w_rel,
+                                                                double dt, BondState& st) {
   rotate_into_plane(st.fs, n);
   rotate_into_plane(st.mb, n);
 
@@ -98,19 +113,20 @@ inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n, co
   const double wn = w_rel.dot(n);
   const Vec3 wb = w_rel - wn * n;
 
-  st.fn += s.kn * area * vn * dt;  // separating (vn > 0) builds tension
-  st.fs -= s.ks * area * dt * vt;
-  st.mt -= s.ks * polar * wn * dt;
-  st.mb -= s.kn * inertia * dt * wb;
+  st.fn += s.kn_area * vn * dt;  // separating (vn > 0) builds tension
+  st.fs -= (s.ks_area * dt) * vt;
+  st.mt -= s.ks_polar * wn * dt;
+  st.mb -= (s.kn_inertia * dt) * wb;
 
   BondResult out;
   out.force = -st.fn * n + st.fs;
   out.moment = st.mt * n + st.mb;
-  out.sigma = st.fn / area + s.beta * st.mb.norm() * s.radius / inertia;
-  out.tau = st.fs.norm() / area + s.beta * std::abs(st.mt) * s.radius / polar;
+  const double normal_stress = st.fn * s.inv_area;
+  out.sigma = normal_stress + s.beta * st.mb.norm() * s.r_over_inertia;
+  out.tau = st.fs.norm() * s.inv_area + s.beta * std::abs(st.mt) * s.r_over_polar;
   if (out.sigma >= s.sigma_c) {
     out.failure = BondFailure::tension;
-  } else if (out.tau >= s.cohesion - (st.fn / area) * s.tan_phi) {
+  } else if (out.tau >= s.cohesion - normal_stress * s.tan_phi) {
     out.failure = BondFailure::shear;
   }
   return out;

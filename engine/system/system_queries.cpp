@@ -47,14 +47,10 @@ std::int64_t System::install_bonds() {
       const ParticleId a = std::min(p.id[i], p.id[j]);
       const ParticleId b = std::max(p.id[i], p.id[j]);
       if (!existing.insert({a, b}).second) continue;
-      BondSection s;
-      s.radius = law->radius_multiplier * std::min(p.radius[i], p.radius[j]);
-      s.kn = law->normal_stiffness(p.radius[i], p.radius[j]);
-      s.ks = law->shear_stiffness(p.radius[i], p.radius[j]);
-      s.sigma_c = law->tensile_strength;
-      s.cohesion = law->cohesion;
-      s.tan_phi = std::tan(law->friction_angle);
-      s.beta = law->moment_factor;
+      const BondSection s = BondSection::make(
+          law->radius_multiplier * std::min(p.radius[i], p.radius[j]), law->normal_stiffness(p.radius[i], p.radius[j]),
+          law->shear_stiffness(p.radius[i], p.radius[j]), law->tensile_strength, law->cohesion,
+          std::tan(law->friction_angle), law->moment_factor);
       bonds.add(a, b, s, p.body[i] == p.body[j] ? p.body[i] : -1);
       ++added;
     }
