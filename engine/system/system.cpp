@@ -442,15 +442,18 @@ void System::apply_local_damping() {
   Particles& p = particles;
   double dissipated = 0.0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const std::uint8_t fix = p.fixity[i];
     for (int k = 0; k < 3; ++k) {
-      const double vk = p.v[i][k];
+      // A fixed component is not integrated, so no damping force acts on it and nothing is
+      // dissipated (its prescribed velocity would otherwise be booked as damping work).
+      const double vk = (fix & (1u << k)) ? 0.0 : p.v[i][k];
       const double fk = p.f[i][k];
       if (vk != 0.0) {
         const double fd = -alpha * std::abs(fk) * (vk > 0.0 ? 1.0 : -1.0);
         p.f[i][k] = fk + fd;
         dissipated -= fd * vk;
       }
-      const double wk = p.w[i][k];
+      const double wk = (fix & (8u << k)) ? 0.0 : p.w[i][k];
       const double tk = p.t[i][k];
       if (wk != 0.0) {
         const double td = -alpha * std::abs(tk) * (wk > 0.0 ? 1.0 : -1.0);

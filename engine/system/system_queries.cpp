@@ -197,7 +197,9 @@ SystemStats System::stats() const {
       ++counts[1];
       const double kn = law->normal_stiffness(p.radius[i], p.radius[j]);
       const double ks = law->shear_stiffness(p.radius[i], p.radius[j]);
-      e[2] += 0.5 * kn * (rs - r) * (rs - r) + 0.5 * pair_shear_[k].squaredNorm() / ks;
+      // ks = 0 (smooth spheres) stores nothing in shear; guard the 0/0.
+      e[2] += 0.5 * kn * (rs - r) * (rs - r);
+      if (ks > 0.0) e[2] += 0.5 * pair_shear_[k].squaredNorm() / ks;
       max_ratio = std::max(max_ratio, (rs - r) / std::min(p.radius[i], p.radius[j]));
     }
   }
@@ -216,7 +218,8 @@ SystemStats System::stats() const {
       ++counts[2];
       e[2] += 0.5 * kn * overlap * overlap;
       for (const auto& slot : c.slots)
-        if (slot.used && slot.feature == touches[t].feature) e[2] += 0.5 * slot.shear.squaredNorm() / ks;
+        if (slot.used && slot.feature == touches[t].feature && ks > 0.0)
+          e[2] += 0.5 * slot.shear.squaredNorm() / ks;
       max_ratio = std::max(max_ratio, overlap / p.radius[i]);
     }
   }

@@ -1,0 +1,167 @@
+// Energy balance of a few dozen spheres bouncing in a closed box of six planes under gravity.
+//   Undamped, frictionless: E = kinetic + gravitational potential + contact strain is conserved.
+//   Frictional and damped: the ledger terms (slip, dashpot, local damping) never decrease, and
+//   E + slip + dashpot + local damping stays equal to the initial E.
+// Tolerances are relative to the initial E (potential measured from the box floor).
+
+#include "tests/engine/verification/verification_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+namespace ballast::verification {
+namespace {
+
+constexpr double box = 0.3;
+constexpr double height = 0.4;
+constexpr double g = 9.81;
+constexpr double kn = 1e5;
+constexpr double r_mean = 0.02;
+constexpr double rho = 2500.0;
+
+constexpr double tol_conserved = 2e-3;  // undamped, frictionless
+constexpr double tol_balance = 5e-3;    // with slip, dashpots and local damping
+
+void build_box(System& sys, const LinearContactLaw& law, double local_damping) {
+  const MaterialIndex mat = sys.laws.add_material("ball", rho);
+  sys.laws.set_contact(mat, mat, law);
+  sys.settings.gravity = Vec3(0.0, 0.0, -g);
+  sys.settings.local_damping = local_damping;
+  const double m = ball_mass(rho, r_mean);
+  sys.settings.dt = pi * std::sqrt(0.5 * m / kn) / 100.0;  // 100 steps per contact
+  sys.settings.skin = 0.2 * r_mean;
+  sys.domain.lo = Vec3::Zero();
+  sys.domain.hi = Vec3(box, box, height);
+  add_plane(sys, mat, Vec3::Zero(), Vec3::UnitX(), "x0");
+  add_plane(sys, mat, Vec3(box, 0, 0), -Vec3::UnitX(), "x1");
+  add_plane(sys, mat, Vec3::Zero(), Vec3::UnitY(), "y0");
+  add_plane(sys, mat, Vec3(0, box, 0), -Vec3::UnitY(), "y1");
+  add_plane(sys, mat, Vec3::Zero(), Vec3::UnitZ(), "floor");
+  add_plane(sys, mat, Vec3(0, 0, height), -Vec3::UnitZ(), "lid");
+  std::mt19937 rng(20111);
+  std::uniform_real_distribution<double> speed(-1.0, 1.0);
+  std::uniform_real_distribution<double> size(0.9, 1.1);
+  ParticleId id = 0;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        const double r = r_mean * size(rng);
+        const std::size_t n = sys.particles.add(
+            id++, Vec3(0.07 + 0.08 * i, 0.07 + 0.08 * j, 0.05 + 0.09 * k), r, ball_mass(rho, r), mat);
+        sys.particles.v[n] = Vec3(speed(rng), speed(rng), speed(rng));
+        sys.particles.w[n] = Vec3(speed(rng), speed(rng), speed(rng)) / r;
+      }
+  sys.initialize();
+}
+
+double total_energy(const System& sys) {
+  const SystemStats s = sys.stats();
+  return s.kinetic + s.potential + s.contact_strain;
+}
+
+TEST(EnergyConservation, UndampedFrictionless) {
+  LinearContactLaw law;
+  law.kn = kn;
+  law.ks = 0.0;  // smooth spheres: no shear spring at all
+  law.mu = 0.0;
+  System sys;
+  build_box(sys, law, 0.0);
+  const double e0 = total_energy(sys);
+  ASSERT_TRUE(std::isfinite(e0));
+  double worst = 0.0;
+  std::int64_t contacts = 0;
+  for (int k = 0; k < 5000; ++k) {
+    sys.run(10);
+    const SystemStats s = sys.stats();
+    contacts += s.contacts + s.wall_contacts;
+    const double e = total_energy(sys);
+    ASSERT_TRUE(std::isfinite(e)) << "step " << sys.step;  // ks = 0 must not give 0/0
+    worst = std::max(worst, std::abs(e - e0) / e0);
+  }
+  EXPECT_GT(contacts, 1000);  // the spheres did collide
+  EXPECT_LT(worst, tol_conserved);
+  EXPECT_EQ(sys.energy.slip, 0.0);
+  EXPECT_EQ(sys.energy.dashpot, 0.0);
+  std::printf("[energy undamped] max |E - E0| / E0 = %.2e over %lld steps\n", worst,
+              static_cast<long long>(sys.step));
+}
+
+TEST(EnergyConservation, FrictionalUndampedWithSlipLedger) {
+  LinearContactLaw law;
+  law.kn = kn;
+  law.ks = 0.5 * kn;
+  law.mu = 0.4;
+  System sys;
+  build_box(sys, law, 0.0);
+  const double e0 = total_energy(sys);
+  double worst = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    sys.run(10);
+    worst = std::max(worst, std::abs(total_energy(sys) + sys.energy.slip - e0) / e0);
+  }
+  EXPECT_GT(sys.energy.slip, 0.01 * e0);
+  EXPECT_LT(worst, tol_balance);
+  std::printf("[energy frictional] slip %.3f of E0, max |E + slip - E0| / E0 = %.2e\n",
+              sys.energy.slip / e0, worst);
+}
+
+TEST(EnergyConservation, DampedFrictionalBalance) {
+  LinearContactLaw law;
+  law.kn = kn;
+  law.ks = 0.5 * kn;
+  law.mu = 0.4;
+  law.beta_n = 0.2;
+  law.beta_s = 0.2;
+  System sys;
+  build_box(sys, law, 0.05);
+  const double e0 = total_energy(sys);
+  double worst = 0.0;
+  EnergyLedger last = sys.energy;
+  bool monotone = true;
+  for (int k = 0; k < 50000; ++k) {
+    sys.advance();
+    const EnergyLedger& e = sys.energy;
+    monotone = monotone && e.slip >= last.slip && e.dashpot >= last.dashpot &&
+               e.local_damping >= last.local_damping;
+    last = e;
+    if (k % 10 == 0) {
+      const double dissipated = e.slip + e.dashpot + e.local_damping;
+      worst = std::max(worst, std::abs(total_energy(sys) + dissipated - e0) / e0);
+    }
+  }
+  EXPECT_TRUE(monotone);
+  EXPECT_GT(last.slip, 0.0);
+  EXPECT_GT(last.dashpot, 0.0);
+  EXPECT_GT(last.local_damping, 0.0);
+  EXPECT_GT(last.slip + last.dashpot + last.local_damping, 0.3 * e0);  // a real test of the ledger
+  EXPECT_LT(worst, tol_balance);
+  std::printf("[energy damped] slip %.3f dashpot %.3f local %.3f of E0; max balance error %.2e\n",
+              last.slip / e0, last.dashpot / e0, last.local_damping / e0, worst);
+}
+
+// Local damping acts only on free degrees of freedom: a sphere whose velocity is prescribed
+// (all DOFs fixed) feels no damping force, so the ledger must not book any dissipation for it.
+TEST(EnergyConservation, LocalDampingIgnoresFixedDegreesOfFreedom) {
+  System sys;
+  const MaterialIndex mat = sys.laws.add_material("ball", rho);
+  LinearContactLaw law;
+  law.kn = kn;
+  sys.laws.set_contact(mat, mat, law);
+  sys.settings.gravity = Vec3(0.0, 0.0, -g);
+  sys.settings.local_damping = 0.7;
+  sys.settings.dt = 1e-5;
+  sys.settings.skin = 0.2 * r_mean;
+  const std::size_t i = sys.particles.add(1, Vec3(0.5, 0.5, 0.5), r_mean, ball_mass(rho, r_mean), mat);
+  sys.particles.fixity[i] = fix_all;
+  sys.particles.v[i] = Vec3(0.0, 0.0, 0.1);  // driven upwards against gravity
+  sys.particles.w[i] = Vec3(1.0, 0.0, 0.0);
+  sys.initialize();
+  sys.run(1000);
+  EXPECT_EQ(sys.particles.v[0], Vec3(0.0, 0.0, 0.1));
+  EXPECT_EQ(sys.energy.local_damping, 0.0);
+}
+
+}  // namespace
+}  // namespace ballast::verification
