@@ -22,7 +22,10 @@ constexpr double r_mean = 0.02;
 constexpr double rho = 2500.0;
 
 constexpr double tol_conserved = 2e-3;  // undamped, frictionless
-constexpr double tol_balance = 5e-3;    // with slip, dashpots and local damping
+// With dashpots and local damping the dissipation is booked from half-kicked velocities, which
+// is first order in dt: the balance error measured 3.3e-3, 1.6e-3, 8.3e-4 at 100, 200, 400 steps
+// per contact (it halves with dt, so it is discretisation, not a missing term).
+constexpr double tol_balance = 5e-3;
 
 void build_box(System& sys, const LinearContactLaw& law, double local_damping) {
   const MaterialIndex mat = sys.laws.add_material("ball", rho);
