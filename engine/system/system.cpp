@@ -56,7 +56,9 @@ void System::initialize() {
   }
   rebuild_requested_ = true;
   rebuild();
-  compute_forces();
+  // No time has passed: the history (shear springs, bond forces) describes the current
+  // positions, so it must not be incremented by v dt here (that would count one step twice).
+  compute_forces(0.0);
   initialized_ = true;
 }
 
@@ -195,7 +197,7 @@ void System::advance() {
     t0 = timers.lap(Phase::halo, t0);
   }
 
-  compute_forces();
+  compute_forces(settings.dt);
 
   t0 = PhaseTimers::Clock::now();
   apply_local_damping();
@@ -205,7 +207,7 @@ void System::advance() {
   timers.lap(Phase::integrate, t0);
 }
 
-void System::compute_forces() {
+void System::compute_forces(double dt) {
   auto t0 = PhaseTimers::Clock::now();
   Particles& p = particles;
   const std::size_t n = p.size();
@@ -215,19 +217,18 @@ void System::compute_forces() {
   }
   for (std::size_t i = 0; i < p.n_owned; ++i) p.f[i] += p.mass[i] * settings.gravity;
   t0 = timers.lap(Phase::integrate, t0);
-  compute_contacts();
+  compute_contacts(dt);
   t0 = timers.lap(Phase::contacts, t0);
-  compute_bonds();
+  compute_bonds(dt);
   t0 = timers.lap(Phase::bonds, t0);
-  compute_wall_contacts();
+  compute_wall_contacts(dt);
   t0 = timers.lap(Phase::walls, t0);
   halo_->reverse_forces(p);
   timers.lap(Phase::halo, t0);
 }
 
-void System::compute_contacts() {
+void System::compute_contacts(double dt) {
   Particles& p = particles;
-  const double dt = settings.dt;
   double slip = 0.0;
   double dash = 0.0;
   const auto& first = neighbors_.first;
@@ -273,9 +274,8 @@ void System::compute_contacts() {
   energy.dashpot += dash;
 }
 
-void System::compute_bonds() {
+void System::compute_bonds(double dt) {
   Particles& p = particles;
-  const double dt = settings.dt;
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (bonds.broken[k]) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
@@ -293,7 +293,7 @@ void System::compute_bonds() {
     if (res.failure != BondFailure::none) {
       BreakEvent e;
       e.time = time + dt;
-      e.step = step + 1;
+      e.step = dt > 0.0 ? step + 1 : step;
       e.position = p.x[i] + arm_i;
       e.mode = res.failure;
       e.sigma = res.sigma;
@@ -313,9 +313,8 @@ void System::compute_bonds() {
   }
 }
 
-void System::compute_wall_contacts() {
+void System::compute_wall_contacts(double dt) {
   Particles& p = particles;
-  const double dt = settings.dt;
   for (auto& wall : walls) {
     wall.force.setZero();
     wall.contact_stiffness = 0.0;

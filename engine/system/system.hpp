@@ -149,10 +149,12 @@ class System {
 
   void rebuild();
   [[nodiscard]] bool rebuild_needed() const;
-  void compute_forces();
-  void compute_contacts();
-  void compute_bonds();
-  void compute_wall_contacts();
+  /// Forces at the current positions; `dt` is the step over which the incremental laws (shear
+  /// springs, bonds) advance their history: settings.dt in advance(), 0 in initialize().
+  void compute_forces(double dt);
+  void compute_contacts(double dt);
+  void compute_bonds(double dt);
+  void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
   void second_half_kick();
   void apply_local_damping();

@@ -14,7 +14,7 @@ namespace ballast::verification {
 namespace {
 
 constexpr double tol_speed = 1e-3;  // relative; overlap / R ~ 3e-5 changes the lever arm
-constexpr double tol_slip_energy = 1e-2;  // relative; the dashpots take a small share at sticking
+constexpr double tol_slip_energy = 1e-2;  // relative; the dashpots take < 1e-4 (settling, sticking)
 
 TEST(SlipToRoll, EndsRollingAtFiveSevenths) {
   const double r = 0.05;
@@ -38,7 +38,11 @@ TEST(SlipToRoll, EndsRollingAtFiveSevenths) {
   sys.settings.dt = 0.02 * std::sqrt(m / kn);
   sys.settings.skin = 0.1 * r;
   add_plane(sys, mat, Vec3::Zero(), Vec3::UnitZ());
-  sys.particles.add(1, Vec3(0.5, 0.5, r - m * g / kn), r, m, mat);  // resting overlap m g / kn
+  // Launched just touching the plane (zero overlap): the contact forms in the first steps while
+  // the sphere slides, as for a sphere set down on a moving belt. (A contact that already exists
+  // at t = 0 with zero shear spring and a large slip velocity would not count as sliding at
+  // t = 0, and its shear dashpot would give one huge first half kick.)
+  sys.particles.add(1, Vec3(0.5, 0.5, r), r, m, mat);
   sys.particles.v[0] = Vec3(v0, 0.0, 0.0);
   sys.initialize();
 
