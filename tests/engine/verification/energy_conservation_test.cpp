@@ -4,65 +4,22 @@
 //   E + slip + dashpot + local damping stays equal to the initial E.
 // Tolerances are relative to the initial E (potential measured from the box floor).
 
-#include "tests/engine/verification/verification_support.hpp"
+#include "tests/engine/verification/energy_box.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <random>
 
 namespace ballast::verification {
 namespace {
 
-constexpr double box = 0.3;
-constexpr double height = 0.4;
-constexpr double g = 9.81;
-constexpr double kn = 1e5;
-constexpr double r_mean = 0.02;
-constexpr double rho = 2500.0;
+using namespace energy_box;
 
 constexpr double tol_conserved = 2e-3;  // undamped, frictionless
 // With dashpots and local damping the dissipation is booked from half-kicked velocities, which
 // is first order in dt: the balance error measured 3.3e-3, 1.6e-3, 8.3e-4 at 100, 200, 400 steps
 // per contact (it halves with dt, so it is discretisation, not a missing term).
 constexpr double tol_balance = 5e-3;
-
-void build_box(System& sys, const LinearContactLaw& law, double local_damping) {
-  const MaterialIndex mat = sys.laws.add_material("ball", rho);
-  sys.laws.set_contact(mat, mat, law);
-  sys.settings.gravity = Vec3(0.0, 0.0, -g);
-  sys.settings.local_damping = local_damping;
-  const double m = ball_mass(rho, r_mean);
-  sys.settings.dt = pi * std::sqrt(0.5 * m / kn) / 100.0;  // 100 steps per contact
-  sys.settings.skin = 0.2 * r_mean;
-  sys.domain.lo = Vec3::Zero();
-  sys.domain.hi = Vec3(box, box, height);
-  add_plane(sys, mat, Vec3::Zero(), Vec3::UnitX(), "x0");
-  add_plane(sys, mat, Vec3(box, 0, 0), -Vec3::UnitX(), "x1");
-  add_plane(sys, mat, Vec3::Zero(), Vec3::UnitY(), "y0");
-  add_plane(sys, mat, Vec3(0, box, 0), -Vec3::UnitY(), "y1");
-  add_plane(sys, mat, Vec3::Zero(), Vec3::UnitZ(), "floor");
-  add_plane(sys, mat, Vec3(0, 0, height), -Vec3::UnitZ(), "lid");
-  std::mt19937 rng(20111);
-  std::uniform_real_distribution<double> speed(-1.0, 1.0);
-  std::uniform_real_distribution<double> size(0.9, 1.1);
-  ParticleId id = 0;
-  for (int k = 0; k < 4; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) {
-        const double r = r_mean * size(rng);
-        const std::size_t n = sys.particles.add(
-            id++, Vec3(0.07 + 0.08 * i, 0.07 + 0.08 * j, 0.05 + 0.09 * k), r, ball_mass(rho, r), mat);
-        sys.particles.v[n] = Vec3(speed(rng), speed(rng), speed(rng));
-        sys.particles.w[n] = Vec3(speed(rng), speed(rng), speed(rng)) / r;
-      }
-  sys.initialize();
-}
-
-double total_energy(const System& sys) {
-  const SystemStats s = sys.stats();
-  return s.kinetic + s.potential + s.contact_strain;
-}
 
 TEST(EnergyConservation, UndampedFrictionless) {
   LinearContactLaw law;

@@ -234,3 +234,46 @@ TEST(ParallelBondFailure, InitializeDoesNotAdvanceExistingBond) {
 
 }  // namespace
 }  // namespace ballast::verification
+
+namespace ballast::verification {
+namespace {
+
+// Moment terms of the bond stresses (beta = 1). B spins about its own centre, A held:
+//   twist about n by theta:       M_t = kbar_s J theta,  tau = M_t rbar / J = kbar_s rbar theta
+//     (the contact point lies on the axis: no shear force) -> shear failure at tau = c;
+//   bend about z (normal to n):   M_b = kbar_n I theta,  sigma = M_b rbar / I = kbar_n rbar theta
+//     (plus a shear force kbar_s A R theta from the contact point's motion) -> tension failure.
+double spin_until_break(System& sys, const Vec3& w) {
+  sys.particles.w[index_of(sys, id_b)] = w;
+  while (sys.bonds.breaks.empty() && sys.step < 100000) sys.advance();
+  return w.norm() * static_cast<double>(sys.step) * dt;  // rotation angle at the breaking step
+}
+
+TEST(ParallelBondFailure, TwistBreaksInShearAtCohesion) {
+  const double cohesion = 1.00037e6;
+  System sys;
+  build_pair(sys, bond_law(1e8, cohesion, 0.0));
+  const double w = 0.1;  // rad/s: 1e-7 rad per step, i.e. 100 Pa of tau
+  const double theta = spin_until_break(sys, Vec3(w, 0.0, 0.0));
+  ASSERT_EQ(sys.bonds.breaks.size(), 1u);
+  EXPECT_EQ(sys.bonds.breaks[0].mode, BondFailure::shear);
+  const double theta_c = cohesion / (kbar * r);
+  EXPECT_GE(theta, theta_c * (1.0 - 1e-9));
+  EXPECT_LT(theta, theta_c + w * dt * 1.01);
+}
+
+TEST(ParallelBondFailure, BendingBreaksInTensionAtTensileStrength) {
+  const double sigma_c = 1.00037e6;
+  System sys;
+  build_pair(sys, bond_law(sigma_c, 1e8, 0.0));
+  const double w = 0.1;
+  const double theta = spin_until_break(sys, Vec3(0.0, 0.0, w));
+  ASSERT_EQ(sys.bonds.breaks.size(), 1u);
+  EXPECT_EQ(sys.bonds.breaks[0].mode, BondFailure::tension);
+  const double theta_c = sigma_c / (kbar * r);
+  EXPECT_GE(theta, theta_c * (1.0 - 1e-9));
+  EXPECT_LT(theta, theta_c + w * dt * 1.01);
+}
+
+}  // namespace
+}  // namespace ballast::verification

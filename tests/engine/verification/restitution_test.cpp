@@ -94,6 +94,52 @@ TEST(Restitution, GammaFormMatchesDampingRatio) {
   }
 }
 
+// Sphere-sphere: the dashpot must use m* = m1 m2 / (m1 + m2) (unequal spheres), and m* = m of the
+// free sphere when its partner is fixed; otherwise e departs from the closed form.
+double pair_restitution(double r1, double r2, bool fix_first, double beta) {
+  const double rho = 4000.0;
+  const double emod = 3.8e11;
+  const double m1 = ball_mass(rho, r1);
+  const double m2 = ball_mass(rho, r2);
+  const double m_eff = fix_first ? m2 : m1 * m2 / (m1 + m2);
+  const double kn = pi * std::min(r1, r2) * std::min(r1, r2) * emod / (r1 + r2);
+  System sys;
+  const MaterialIndex id = sys.laws.add_material("ball", rho);
+  sys.laws.set_contact(id, id, dashpot_law(emod, beta));
+  sys.settings.dt = pi * std::sqrt(m_eff / kn) / steps_per_contact;
+  sys.settings.skin = 0.1 * std::min(r1, r2);
+  const double v = 1.0;
+  sys.particles.add(1, Vec3(0.5 - r1, 0.5, 0.5), r1, m1, id);
+  sys.particles.add(2, Vec3(0.5 + r2 + v * sys.settings.dt, 0.5, 0.5), r2, m2, id);
+  if (fix_first) sys.particles.fixity[0] = fix_all;
+  sys.particles.v[1] = Vec3(-v, 0.0, 0.0);
+  sys.initialize();
+  auto gap = [&]() {
+    const std::size_t a = sys.particles.id[0] == 1 ? 0 : 1;
+    return (sys.particles.x[1 - a] - sys.particles.x[a]).norm() - r1 - r2;
+  };
+  bool touched = false;
+  for (int k = 0; k < 10 * steps_per_contact; ++k) {
+    sys.advance();
+    if (gap() < 0.0) touched = true;
+    if (touched && gap() >= 0.0) break;
+  }
+  EXPECT_TRUE(touched);
+  const std::size_t a = sys.particles.id[0] == 1 ? 0 : 1;
+  return (sys.particles.v[1 - a] - sys.particles.v[a]).x() / v;
+}
+
+TEST(Restitution, SpherePairEffectiveMass) {
+  const double beta = 0.3;
+  const double expected = restitution_of_beta(beta);
+  const double e_unequal = pair_restitution(0.0025, 0.005, false, beta);
+  const double e_fixed = pair_restitution(0.005, 0.0025, true, beta);
+  EXPECT_NEAR(e_unequal / expected, 1.0, tol_e);
+  EXPECT_NEAR(e_fixed / expected, 1.0, tol_e);
+  std::printf("[restitution pair] unequal err %.2e, fixed partner err %.2e\n", e_unequal / expected - 1.0,
+              e_fixed / expected - 1.0);
+}
+
 TEST(Restitution, ChungOoiTest3InverseMapping) {
   std::vector<double> e_list;
   const auto materials = test3_materials(&e_list);
