@@ -58,7 +58,9 @@ void System::prepare() {
 void System::initialize() {
   if (!prepared_) prepare();
   if (settings.dt <= 0.0) throw std::invalid_argument("System: time step must be positive");
-  compute_forces();
+  // No time has passed: the history (shear springs, bond forces) describes the current
+  // positions, so it must not be incremented by v dt here (that would count one step twice).
+  compute_forces(0.0);
   initialized_ = true;
 }
 
@@ -147,7 +149,6 @@ void System::find_wall_candidates() {
     const Vec3 lo = g.lo();
     const Vec3 hi = g.hi();
     for (std::uint32_t i = 0; i < p.n_owned; ++i) {
-      if (translation_fixed(p.fixity[i]) && (p.fixity[i] & fix_rotation) == fix_rotation) continue;
       const double range = p.radius[i] + settings.skin;
       const Vec3& x = p.x[i];
       if ((x.array() < lo.array() - range).any() || (x.array() > hi.array() + range).any()) continue;
@@ -200,7 +201,7 @@ void System::advance() {
     t0 = timers.lap(Phase::halo, t0);
   }
 
-  compute_forces();
+  compute_forces(settings.dt);
 
   t0 = PhaseTimers::Clock::now();
   apply_local_damping();
@@ -210,7 +211,7 @@ void System::advance() {
   timers.lap(Phase::integrate, t0);
 }
 
-void System::compute_forces() {
+void System::compute_forces(double dt) {
   auto t0 = PhaseTimers::Clock::now();
   Particles& p = particles;
   const std::size_t n = p.size();
@@ -220,19 +221,18 @@ void System::compute_forces() {
   }
   for (std::size_t i = 0; i < p.n_owned; ++i) p.f[i] += p.mass[i] * settings.gravity;
   t0 = timers.lap(Phase::integrate, t0);
-  compute_contacts();
+  compute_contacts(dt);
   t0 = timers.lap(Phase::contacts, t0);
-  compute_bonds();
+  compute_bonds(dt);
   t0 = timers.lap(Phase::bonds, t0);
-  compute_wall_contacts();
+  compute_wall_contacts(dt);
   t0 = timers.lap(Phase::walls, t0);
   halo_->reverse_forces(p);
   timers.lap(Phase::halo, t0);
 }
 
-void System::compute_contacts() {
+void System::compute_contacts(double dt) {
   Particles& p = particles;
-  const double dt = settings.dt;
   double slip = 0.0;
   double dash = 0.0;
   const auto& first = neighbors_.first;
@@ -280,9 +280,8 @@ void System::compute_contacts() {
   energy.dashpot += dash;
 }
 
-void System::compute_bonds() {
+void System::compute_bonds(double dt) {
   Particles& p = particles;
-  const double dt = settings.dt;
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (bonds.broken[k]) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
@@ -300,7 +299,7 @@ void System::compute_bonds() {
     if (res.failure != BondFailure::none) {
       BreakEvent e;
       e.time = time + dt;
-      e.step = step + 1;
+      e.step = dt > 0.0 ? step + 1 : step;
       e.position = p.x[i] + arm_i;
       e.mode = res.failure;
       e.sigma = res.sigma;
@@ -320,9 +319,8 @@ void System::compute_bonds() {
   }
 }
 
-void System::compute_wall_contacts() {
+void System::compute_wall_contacts(double dt) {
   Particles& p = particles;
-  const double dt = settings.dt;
   for (auto& wall : walls) {
     wall.force.setZero();
     wall.contact_stiffness = 0.0;
@@ -449,15 +447,18 @@ void System::apply_local_damping() {
   Particles& p = particles;
   double dissipated = 0.0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const std::uint8_t fix = p.fixity[i];
     for (int k = 0; k < 3; ++k) {
-      const double vk = p.v[i][k];
+      // A fixed component is not integrated, so no damping force acts on it and nothing is
+      // dissipated (its prescribed velocity would otherwise be booked as damping work).
+      const double vk = (fix & (1u << k)) ? 0.0 : p.v[i][k];
       const double fk = p.f[i][k];
       if (vk != 0.0) {
         const double fd = -alpha * std::abs(fk) * (vk > 0.0 ? 1.0 : -1.0);
         p.f[i][k] = fk + fd;
         dissipated -= fd * vk;
       }
-      const double wk = p.w[i][k];
+      const double wk = (fix & (8u << k)) ? 0.0 : p.w[i][k];
       const double tk = p.t[i][k];
       if (wk != 0.0) {
         const double td = -alpha * std::abs(tk) * (wk > 0.0 ? 1.0 : -1.0);

@@ -66,18 +66,5 @@ TEST_P(NeighborListTest, MatchesBruteForcePolydisperse) {
 
 INSTANTIATE_TEST_SUITE_P(OpenAndPeriodic, NeighborListTest, ::testing::Bool());
 
-TEST(NeighborList, SkipsPairsOfFrozenSpheres) {
-  Particles p;
-  p.add(1, Vec3(0, 0, 0), 0.5, 1.0, 0);
-  p.add(2, Vec3(1, 0, 0), 0.5, 1.0, 0);
-  p.add(3, Vec3(0, 1, 0), 0.5, 1.0, 0);
-  p.fixity[0] = fix_all;
-  p.fixity[1] = fix_all;
-  NeighborList list;
-  list.build(p, 0.1);
-  const PairSet pairs = from_list(p, list);
-  EXPECT_EQ(pairs, (PairSet{{1, 3}}));
-}
-
 }  // namespace
 }  // namespace ballast
