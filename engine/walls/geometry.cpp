@@ -127,7 +127,10 @@ struct WallGeometry::Candidate {
   double distance;
   std::uint32_t feature;
   std::uint8_t region;
-  bool accepted;
+  // Bounding sphere of the feature (inflated by the tolerance) so the one-contact rule can skip
+  // far-apart pairs without touching the feature data; reach2 = inf means "always test".
+  Vec3 centre;
+  double reach2;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -247,7 +250,7 @@ WallGeometry WallGeometry::mesh(std::vector<std::array<Vec3, 3>> triangles) {
       throw std::invalid_argument("mesh: triangle " + std::to_string(i) + " is degenerate " +
                                   fmt(t[0]) + " " + fmt(t[1]) + " " + fmt(t[2]));
     }
-    w.triangles_.push_back(Triangle{t[0], t[1], t[2], cr.normalized()});
+    w.triangles_.push_back(Triangle{t[0], t[1], t[2], cr.normalized(), Vec3::Zero(), 0.0});
   }
   w.finish_setup();
   return w;
@@ -331,6 +334,10 @@ void WallGeometry::finish_setup() {
         t.b -= centre;
         t.c -= centre;
         area_ += 0.5 * (t.b - t.a).cross(t.c - t.a).norm();
+        t.centre = (t.a + t.b + t.c) / 3.0;
+        t.radius = std::sqrt(std::max({(t.a - t.centre).squaredNorm(),
+                                       (t.b - t.centre).squaredNorm(),
+                                       (t.c - t.centre).squaredNorm()}));
       }
       offset_ = centre;
       size = (hi - lo).norm();
@@ -366,6 +373,7 @@ void WallGeometry::build_grid() {
   // Cells about the size of a facet, but never more than ~8 cells per facet in total.
   double h = std::max(mean_extent, 1e-9 * (hi - lo).maxCoeff());
   const double max_cells = 8.0 * static_cast<double>(n) + 64.0;
+  constexpr int max_dim = 65535;  // cell coordinates are stored as 16 bits
   std::array<int, 3> dims{};
   for (;;) {
     double cells = 1.0;
@@ -373,7 +381,7 @@ void WallGeometry::build_grid() {
       dims[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / h)));
       cells *= dims[k];
     }
-    if (cells <= max_cells) break;
+    if (cells <= max_cells && std::max({dims[0], dims[1], dims[2]}) <= max_dim) break;
     h *= 1.25;
   }
   Grid& g = grid_;
@@ -392,24 +400,26 @@ void WallGeometry::build_grid() {
     return (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
   };
   g.cell_start.assign(cells + 1, 0);
-  g.tri_lo.resize(n);
-  std::vector<std::array<int, 3>> tri_hi(n);
+  std::vector<std::array<int, 3>> tri_lo(n), tri_hi(n);
   for (std::size_t t = 0; t < n; ++t) {
     const Triangle& tr = triangles_[t];
-    g.tri_lo[t] = cell_of(tr.a.cwiseMin(tr.b).cwiseMin(tr.c));
+    tri_lo[t] = cell_of(tr.a.cwiseMin(tr.b).cwiseMin(tr.c));
     tri_hi[t] = cell_of(tr.a.cwiseMax(tr.b).cwiseMax(tr.c));
-    for (int k = g.tri_lo[t][2]; k <= tri_hi[t][2]; ++k)
-      for (int j = g.tri_lo[t][1]; j <= tri_hi[t][1]; ++j)
-        for (int i = g.tri_lo[t][0]; i <= tri_hi[t][0]; ++i) ++g.cell_start[index(i, j, k) + 1];
+    for (int k = tri_lo[t][2]; k <= tri_hi[t][2]; ++k)
+      for (int j = tri_lo[t][1]; j <= tri_hi[t][1]; ++j)
+        for (int i = tri_lo[t][0]; i <= tri_hi[t][0]; ++i) ++g.cell_start[index(i, j, k) + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) g.cell_start[c + 1] += g.cell_start[c];
   g.items.resize(g.cell_start[cells]);
   std::vector<std::uint32_t> fill(g.cell_start.begin(), g.cell_start.end() - 1);
   for (std::size_t t = 0; t < n; ++t) {
-    for (int k = g.tri_lo[t][2]; k <= tri_hi[t][2]; ++k)
-      for (int j = g.tri_lo[t][1]; j <= tri_hi[t][1]; ++j)
-        for (int i = g.tri_lo[t][0]; i <= tri_hi[t][0]; ++i)
-          g.items[fill[index(i, j, k)]++] = static_cast<std::uint32_t>(t);
+    const GridItem item{static_cast<std::uint32_t>(t),
+                        {static_cast<std::uint16_t>(tri_lo[t][0]),
+                         static_cast<std::uint16_t>(tri_lo[t][1]),
+                         static_cast<std::uint16_t>(tri_lo[t][2])}};
+    for (int k = tri_lo[t][2]; k <= tri_hi[t][2]; ++k)
+      for (int j = tri_lo[t][1]; j <= tri_hi[t][1]; ++j)
+        for (int i = tri_lo[t][0]; i <= tri_hi[t][0]; ++i) g.items[fill[index(i, j, k)]++] = item;
   }
 }
 
@@ -491,10 +501,11 @@ void WallGeometry::collect(const Vec3& c, double range, std::vector<Candidate>& 
   const double range2 = range * range;
   // Two-sided flat features: the normal points to the centre, or along the feature normal when
   // the centre lies on the feature.
-  auto push = [&](const Vec3& q, double d2, const Vec3& fallback, std::uint32_t f, Region r) {
+  auto push = [&](const Vec3& q, double d2, const Vec3& fallback, std::uint32_t f, Region r,
+                  const Vec3& centre = Vec3::Zero(), double reach2 = inf) {
     const double d = std::sqrt(d2);
     const Vec3 n = d > 0.0 ? Vec3((c - q) / d) : fallback;
-    cand.push_back(Candidate{q, n, d, f, r, false});
+    cand.push_back(Candidate{q, n, d, f, r, centre, reach2});
   };
   switch (kind_) {
     case Kind::plane:
@@ -551,9 +562,10 @@ void WallGeometry::collect(const Vec3& c, double range, std::vector<Candidate>& 
           for (int i = qlo[0]; i <= qhi[0]; ++i) {
             const std::size_t cell = row + i;
             for (std::uint32_t s = g.cell_start[cell]; s < g.cell_start[cell + 1]; ++s) {
-              const std::uint32_t t = g.items[s];
+              const GridItem& item = g.items[s];
+              const std::uint32_t t = item.tri;
               // A facet spans several cells: visit it only in the first cell of the overlap.
-              const auto& tl = g.tri_lo[t];
+              const std::array<int, 3> tl{item.lo[0], item.lo[1], item.lo[2]};
               if (i != std::max(tl[0], qlo[0]) || j != std::max(tl[1], qlo[1]) ||
                   k != std::max(tl[2], qlo[2])) {
                 continue;
@@ -561,10 +573,15 @@ void WallGeometry::collect(const Vec3& c, double range, std::vector<Candidate>& 
               const Triangle& tr = triangles_[t];
               const double h = (c - tr.a).dot(tr.normal);
               if (h * h >= range2) continue;
+              const double far = tr.radius + range;
+              if ((c - tr.centre).squaredNorm() >= far * far) continue;
               Vec3 q;
               const Region r = closest_on_triangle(c, tr.a, tr.b, tr.c, q);
               const double d2 = (c - q).squaredNorm();
-              if (d2 < range2) push(q, d2, tr.normal, t, r);
+              if (d2 < range2) {
+                const double reach = tr.radius + tol_;
+                push(q, d2, tr.normal, t, r, tr.centre, reach * reach);
+              }
             }
           }
         }
@@ -650,25 +667,40 @@ int WallGeometry::query(const Vec3& c, double range, WallTouch* out, int max_out
   collect(rot_.transpose() * (c - offset_), range, cand);
   if (cand.empty()) return 0;
 
-  std::sort(cand.begin(), cand.end(), [](const Candidate& x, const Candidate& y) {
-    return x.distance < y.distance || (x.distance == y.distance && x.region < y.region);
+  // Total order (distance, region, feature): deterministic, faces first on ties. Indices are
+  // sorted, not the (large) candidates.
+  thread_local std::vector<std::uint32_t> order;
+  order.resize(cand.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Candidate& x = cand[a];
+    const Candidate& y = cand[b];
+    if (x.distance != y.distance) return x.distance < y.distance;
+    if (x.region != y.region) return x.region < y.region;
+    return x.feature < y.feature;
   });
   const double tol2 = tol_ * tol_;
   int written = 0;
-  for (std::size_t i = 0; i < cand.size() && written < max_out; ++i) {
-    Candidate& t = cand[i];
+  for (std::size_t i = 0; i < order.size() && written < max_out; ++i) {
+    const Candidate& t = cand[order[i]];
     bool keep = true;
-    for (std::size_t j = 0; j < i && keep; ++j) {
-      keep = !(cand[j].accepted && (cand[j].point - t.point).squaredNorm() <= tol2);
+    // (a) the same point as an accepted touch (duplicate facets, shared edges/vertices).
+    for (int j = 0; j < written && keep; ++j) {
+      keep = (cand[order[static_cast<std::size_t>(j)]].point - t.point).squaredNorm() > tol2;
     }
+    // (b) a boundary point lying on an earlier (at least as close) feature is no local minimum.
     if (t.region != region_face) {
       for (std::size_t j = 0; j < i && keep; ++j) {
-        keep = cand[j].feature == t.feature || !on_feature(cand[j].feature, t.point);
+        const Candidate& e = cand[order[j]];
+        if (e.feature == t.feature || (t.point - e.centre).squaredNorm() > e.reach2) continue;
+        keep = !on_feature(e.feature, t.point);
       }
     }
     if (!keep) continue;
-    t.accepted = true;
-    out[written++] = WallTouch{to_world_point(t.point), rot_ * t.normal, t.distance, t.feature};
+    out[written] = WallTouch{to_world_point(t.point), rot_ * t.normal, t.distance, t.feature};
+    // Keep accepted touches at the front; cand[0..i] stays the same set, which is all (b) needs.
+    std::swap(order[static_cast<std::size_t>(written)], order[i]);
+    ++written;
   }
   return written;
 }

@@ -105,6 +105,14 @@ class WallGeometry {
   struct Triangle {
     Vec3 a, b, c;
     Vec3 normal;  ///< unit right-hand normal
+    Vec3 centre;    ///< centroid, for the bounding sphere
+    double radius;  ///< bounding-sphere radius about `centre`
+  };
+  /// Entry of a grid cell: a triangle and the first cell of its bounding box (stored here so the
+  /// "visit each facet once" test needs no second memory access).
+  struct GridItem {
+    std::uint32_t tri;
+    std::array<std::uint16_t, 3> lo;
   };
   /// Uniform grid over the local bounds of a triangle mesh, cells stored in CSR form.
   struct Grid {
@@ -112,8 +120,7 @@ class WallGeometry {
     double inv_cell = 1.0;
     std::array<int, 3> dims{1, 1, 1};
     std::vector<std::uint32_t> cell_start;  ///< size cells + 1
-    std::vector<std::uint32_t> items;       ///< triangle indices
-    std::vector<std::array<int, 3>> tri_lo;  ///< first cell of each triangle's bounding box
+    std::vector<GridItem> items;
   };
   struct Candidate;
 
