@@ -128,6 +128,34 @@ TEST(WallMesh, ConcaveValley) {
   EXPECT_NEAR((t[0].point - Vec3(0.7, 0.5, 0.7)).norm(), 0.0, 1e-15);
 }
 
+TEST(WallMesh, DuplicateFacetGivesOneTouch) {
+  auto tris = flat_square();
+  tris.push_back(tris[0]);  // STL files sometimes repeat facets
+  const auto w = WallGeometry::mesh(tris);
+  const auto t = touches(w, Vec3(0.7, 0.2, 0.1), 0.2);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].feature, 0u);  // the lower index wins the tie
+}
+
+TEST(WallMesh, NonConformingJunction) {
+  // Big triangle on the left; its right edge x = 1 is split by two triangles on the right whose
+  // shared vertex (1, 0.5, 0) is not a vertex of the big one (a T-junction).
+  const std::vector<Tri> tris{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)},
+                              {Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(1, 0.5, 0)},
+                              {Vec3(1, 0.5, 0), Vec3(2, 0, 0), Vec3(2, 1, 0)},
+                              {Vec3(1, 0.5, 0), Vec3(2, 1, 0), Vec3(1, 1, 0)}};
+  const auto w = WallGeometry::mesh(tris);
+  // Above the big triangle near the junction vertex: the right triangles' boundary points
+  // (vertex (1, 0.5, 0) and points of x = 1) lie on the big triangle.
+  auto t = touches(w, Vec3(0.95, 0.5, 0.05), 0.2);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].feature, 0u);
+  // Right above the junction vertex: one touch.
+  t = touches(w, Vec3(1, 0.5, 0.05), 0.2);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_NEAR((t[0].point - Vec3(1, 0.5, 0)).norm(), 0.0, 1e-15);
+}
+
 TEST(WallMesh, RejectsDegenerateAndEmpty) {
   EXPECT_THROW(WallGeometry::mesh({}), std::invalid_argument);
   EXPECT_THROW(WallGeometry::mesh({{Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(2, 2, 2)}}),
@@ -187,8 +215,11 @@ TEST(WallMesh, LargeMeshMatchesBruteForce) {
   ASSERT_EQ(tris.size(), 5000u);
   auto w = WallGeometry::mesh(tris);
   // Move it and compare in the moved frame: the grid stays in the local frame.
-  const Vec3 shift(10.0, -3.0, 0.5);
+  const Vec3 shift(10.0, -3.0, 0.5), pivot(1.0, 1.0, 0.0);
+  const Quat rot(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+  w.rotate_about(pivot, rot);
   w.translate(shift);
+  auto moved = [&](const Vec3& x) { return Vec3(rot * (x - pivot) + pivot + shift); };
 
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> ux(-0.2, 2.2), uz(-0.5, 0.6), ur(0.02, 0.25);
@@ -205,7 +236,7 @@ TEST(WallMesh, LargeMeshMatchesBruteForce) {
       interior[f] = in;
       best = std::min(best, dist[f]);
     }
-    const auto t = touches(w, c + shift, range);
+    const auto t = touches(w, moved(c), range);
     ASSERT_EQ(t.empty(), !(best < range)) << "centre " << c.transpose() << " best " << best;
     if (t.empty()) continue;
     ++hits;
@@ -215,7 +246,7 @@ TEST(WallMesh, LargeMeshMatchesBruteForce) {
       ASSERT_LT(x.feature, tris.size());
       EXPECT_NEAR(x.distance, dist[x.feature], 1e-12);
       EXPECT_LT(x.distance, range);
-      EXPECT_NEAR((c + shift - x.point).norm(), x.distance, 1e-12);
+      EXPECT_NEAR((moved(c) - x.point).norm(), x.distance, 1e-12);
       EXPECT_NEAR(x.normal.norm(), 1.0, 1e-12);
     }
     // Every facet whose closest point is strictly interior (a genuine local minimum) is reported.
