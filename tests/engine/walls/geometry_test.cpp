@@ -104,6 +104,8 @@ TEST(WallPolygon, EdgeAndVertexRegions) {
   expect_one(w, Vec3(2.5, 1, 0.4), 1.0, Vec3(2, 1, 0), std::sqrt(0.41), 0);
   expect_one(w, Vec3(2.3, 2.4, 0.0), 1.0, Vec3(2, 2, 0), 0.5, 0);
   expect_one(w, Vec3(-0.3, -0.4, 1.2), 2.0, Vec3(0, 0, 0), 1.3, 0);
+  // Just outside an edge: the boundary point, not the projection.
+  expect_one(w, Vec3(2.0001, 1, 0.3), 1.0, Vec3(2, 1, 0), std::sqrt(1e-8 + 0.09), 0);
   EXPECT_TRUE(touches(w, Vec3(2.3, 2.4, 0.0), 0.499).empty());
 }
 
