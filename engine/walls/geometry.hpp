@@ -14,15 +14,24 @@
 //
 // One-contact rule (meshes, boxes, profiles with several segments): every feature within range
 // gives a candidate touch at its own closest point, classified as face (interior of the feature),
-// edge or vertex (on its boundary). Candidates are ordered by distance, faces first on ties. A
-// candidate is dropped when
-//  (a) its point coincides (within a length tolerance) with a touch already accepted, or
+// edge or vertex (on its boundary). Candidates are ordered by (distance, region, feature): closest
+// first, faces before edges before vertices on ties, then lower feature index. A candidate is
+// dropped when
+//  (a) its point coincides (within 1e-9 of the wall size) with a touch already accepted, or
 //  (b) it is an edge/vertex touch whose point lies on another feature that comes earlier in the
 //      order: that feature holds a point at least as close, so the boundary point is not a local
 //      minimum of the distance to the surface (this removes the spurious edge contacts from the
 //      neighbours of a facet a sphere rests on, and edge contacts from the far side of a valley).
 // What is left are the local minima of the distance over the union of the features: one touch
-// per shared edge or vertex, one per facet interior.
+// per shared edge or vertex, one per facet interior. The rule is geometric, so it also holds for
+// non-conforming meshes (T-junctions) and duplicate facets; no mesh topology is needed.
+//
+// When a centre lies exactly on a two-sided feature (distance 0) the normal is the feature's
+// right-hand normal: polygon/triangle vertex order; for profiles (-dz, drho) of the segment, i.e.
+// +axis for a disc, inwards for a cylinder, inwards/up for a cone side, -axis for a cone cap.
+//
+// query() is const and thread-safe; it uses per-thread scratch storage, so it does not allocate
+// once that storage has grown to the largest candidate count seen.
 
 #include "engine/core/types.hpp"
 

@@ -135,6 +135,16 @@ TEST_F(StlReader, AsciiVariants) {
   EXPECT_EQ(tris[1][2], Vec3(0, 1, 1));
 }
 
+TEST_F(StlReader, AsciiWithWindowsLineEnds) {
+  std::string text = ascii_stl(sample());
+  std::string crlf;
+  for (char ch : text) {
+    if (ch == '\n') crlf += '\r';
+    crlf += ch;
+  }
+  expect_same(read_stl(write("crlf.stl", crlf)), sample());
+}
+
 TEST_F(StlReader, MissingFile) {
   const std::string p = path("does_not_exist.stl");
   const std::string m = message_of(p);
