@@ -56,7 +56,9 @@ TEST_P(NeighborListTest, MatchesBruteForcePolydisperse) {
   ContactHistory history(3);
   BondStore bonds;
   halo.exchange(p, d, 2 * 0.5 + skin, history, bonds);
-  if (periodic) EXPECT_GT(p.n_ghost, 0u);
+  if (periodic) {
+    EXPECT_GT(p.n_ghost, 0u);
+  }
   NeighborList list;
   list.build(p, skin);
   const PairSet expected = brute_force(p, d, skin);

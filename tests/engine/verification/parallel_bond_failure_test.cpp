@@ -218,13 +218,7 @@ TEST(ParallelBondFailure, InitializeDoesNotAdvanceExistingBond) {
   sys.particles.fixity[0] = fix_all;
   sys.particles.fixity[1] = fix_all;
   sys.particles.v[1] = Vec3(speed, speed, 0.0);
-  BondSection s;
-  s.radius = r;
-  s.kn = kbar;
-  s.ks = kbar;
-  s.sigma_c = 1e7;
-  s.cohesion = 1e7;
-  sys.bonds.add(id_a, id_b, s, body);
+  sys.bonds.add(id_a, id_b, BondSection::make(r, kbar, kbar, 1e7, 1e7, 0.0, 1.0), body);
   sys.initialize();
   EXPECT_EQ(force_on_a(sys).norm(), 0.0);
   sys.run(10);
