@@ -31,3 +31,8 @@ endfunction()
 
 ballast_test_suite(engine engine)
 ballast_test_suite(io io engine)
+
+# cmake --install gives a package another project can find_package(ballast) and link.
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.find_package PROPERTIES LABELS slow TIMEOUT 600)
