@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace ballast {
 
@@ -27,6 +28,12 @@ class Reducer {
   virtual void min(std::span<double> /*values*/) const {}
   /// Logical OR of a flag over ranks.
   [[nodiscard]] virtual bool any(bool flag) const { return flag; }
+  /// Concatenation of every rank's bytes in rank order, on rank 0 (empty elsewhere).
+  [[nodiscard]] virtual std::vector<char> gather_to_root(std::span<const char> local) const {
+    return {local.begin(), local.end()};
+  }
+  /// Rank 0's bytes on every rank.
+  virtual void broadcast(std::vector<char>& /*bytes*/) const {}
 
   [[nodiscard]] double sum(double value) const {
     sum(std::span<double>(&value, 1));
@@ -46,6 +53,16 @@ class Reducer {
   }
 };
 
+/// What travels with an owned sphere besides its fields: the contact histories and bonds it owns
+/// (a sphere pair's history and bond belong to the sphere with the lower ID; a wall contact's to
+/// its sphere), and its share of the work, for load balancing.
+struct OwnedState {
+  ContactHistory& pair_history;
+  ContactHistory& wall_history;
+  BondStore& bonds;
+  std::span<const double> work;  ///< per owned sphere (may be empty)
+};
+
 /// Moves spheres between ranks and maintains ghost images (the halo).
 ///
 /// Pre-condition of `exchange`: owned spheres hold current state, ghosts are stale.
@@ -56,8 +73,7 @@ class Halo {
  public:
   virtual ~Halo() = default;
   /// Migrates owned spheres, then rebuilds ghost images (called at neighbour rebuilds).
-  virtual void exchange(Particles& p, const Domain& domain, double ghost_cutoff,
-                        ContactHistory& history, BondStore& bonds) = 0;
+  virtual void exchange(Particles& p, const Domain& domain, double ghost_cutoff, OwnedState& owned) = 0;
   /// Refreshes position, velocity and angular velocity of the ghosts (every step).
   virtual void update_ghosts(Particles& p) = 0;
   /// Adds the force and torque accumulated on ghosts back to their owners, then zeroes them.

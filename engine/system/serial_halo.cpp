@@ -2,8 +2,7 @@
 
 namespace ballast {
 
-void SerialHalo::exchange(Particles& p, const Domain& domain, double ghost_cutoff,
-                          ContactHistory& /*history*/, BondStore& /*bonds*/) {
+void SerialHalo::exchange(Particles& p, const Domain& domain, double ghost_cutoff, OwnedState& /*owned*/) {
   p.drop_ghosts();
   source_.clear();
   shift_.clear();

@@ -12,8 +12,7 @@ namespace ballast {
 /// Single-rank halo. Ghost g is owned sphere source_[g] shifted by shift_[g].
 class SerialHalo final : public Halo {
  public:
-  void exchange(Particles& p, const Domain& domain, double ghost_cutoff, ContactHistory& history,
-                BondStore& bonds) override;
+  void exchange(Particles& p, const Domain& domain, double ghost_cutoff, OwnedState& owned) override;
   void update_ghosts(Particles& p) override;
   void reverse_forces(Particles& p) override;
   [[nodiscard]] const Reducer& reducer() const override { return reducer_; }

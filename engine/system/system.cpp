@@ -97,13 +97,20 @@ void System::rebuild() {
     }
   }
 
-  // 2. Reorder owned spheres for memory locality now and then, then migrate and build ghosts.
+  // 2. Work per owned sphere (1 + its listed pairs + its bonds) for the load balancer, from the
+  //    list that is about to be replaced. Then reorder owned spheres for memory locality now and
+  //    then, migrate and build ghosts.
+  measure_work();
   particles.drop_ghosts();
   if (settings.sort_every > 0 && rebuilds_ % static_cast<std::int64_t>(settings.sort_every) == 0) {
     neighbors_.cell_order(particles, settings.skin, order_);
     particles.permute_owned(order_, sort_scratch_);
+    work_scratch_.resize(work_.size());
+    for (std::size_t k = 0; k < order_.size(); ++k) work_scratch_[k] = work_[order_[k]];
+    work_.swap(work_scratch_);
   }
-  halo_->exchange(particles, domain, ghost_cutoff(), saved_contacts_, bonds);
+  OwnedState owned{saved_contacts_, saved_wall_contacts_, bonds, work_};
+  halo_->exchange(particles, domain, ghost_cutoff(), owned);
 
   // 3. New list, history restored by key; bonds find their spheres by ID.
   neighbors_.build(particles, settings.skin);
@@ -118,6 +125,18 @@ void System::rebuild() {
   for (auto& wall : walls) wall.mark_rebuild();
   ++rebuilds_;
   rebuild_requested_ = false;
+}
+
+void System::measure_work() {
+  const std::size_t n = particles.n_owned;
+  work_.assign(n, 1.0);
+  if (neighbors_.first.size() == n + 1) {
+    for (std::size_t i = 0; i < n; ++i) work_[i] += neighbors_.first[i + 1] - neighbors_.first[i];
+  }
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    if (!bonds.broken[k] && bonds.ia[k] >= 0 && static_cast<std::size_t>(bonds.ia[k]) < n)
+      work_[static_cast<std::size_t>(bonds.ia[k])] += 1.0;
+  }
 }
 
 void System::restore_history() {

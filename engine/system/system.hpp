@@ -163,6 +163,7 @@ class System {
   void second_half_kick();
   void apply_local_damping();
   void restore_history();
+  void measure_work();
   void find_wall_candidates();
   void map_ids();
   [[nodiscard]] double ghost_cutoff() const;
@@ -179,6 +180,8 @@ class System {
   ContactHistory saved_wall_contacts_{3};
   IdMap ids_;
   std::vector<Vec3> x_at_rebuild_;
+  std::vector<double> work_;  ///< per owned sphere, for load balancing
+  std::vector<double> work_scratch_;
   /// Inverse inertial mass for contact effective masses: 0 for spheres fixed in translation, so
   /// m_eff = 1 / (a_i + a_j) is the free partner's mass (LAMMPS' rule for frozen spheres).
   std::vector<double> contact_inv_mass_;

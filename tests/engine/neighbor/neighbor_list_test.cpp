@@ -53,9 +53,10 @@ TEST_P(NeighborListTest, MatchesBruteForcePolydisperse) {
     p.add(1000 - k, Vec3(10 * u(rng), 8 * u(rng), 6 * u(rng)), 0.1 + 0.4 * u(rng), 1.0, 0);
   const double skin = 0.15;
   SerialHalo halo;
-  ContactHistory history(3);
+  ContactHistory history(3), wall_history(3);
   BondStore bonds;
-  halo.exchange(p, d, 2 * 0.5 + skin, history, bonds);
+  OwnedState owned{history, wall_history, bonds, {}};
+  halo.exchange(p, d, 2 * 0.5 + skin, owned);
   if (periodic) {
     EXPECT_GT(p.n_ghost, 0u);
   }
