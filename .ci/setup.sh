@@ -37,7 +37,7 @@ case "$mode" in
   build) ;;
   run)
     out="${BALLAST_OUTPUT:-out/default}"
-    mpirun "${mpi_flags[@]}" -np 1 "$build_dir/io/cli/ballast" run scenarios/default.yaml --output "$out" --overwrite
+    mpirun "${mpi_flags[@]}" -np 2 "$build_dir/io/cli/ballast" run scenarios/default.yaml --output "$out" --overwrite
     ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900

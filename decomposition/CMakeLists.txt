@@ -5,6 +5,6 @@ add_library(ballast::decomposition ALIAS decomposition)
 target_include_directories(decomposition PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ballast>)
-target_link_libraries(decomposition PUBLIC engine MPI::MPI_CXX PRIVATE ballast_warnings ballast_optimize)
+target_link_libraries(decomposition PUBLIC engine MPI::MPI_CXX PRIVATE metis ballast_warnings ballast_optimize)
 set_target_properties(decomposition PROPERTIES OUTPUT_NAME ballast_decomposition
                       POSITION_INDEPENDENT_CODE ON)

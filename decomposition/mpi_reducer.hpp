@@ -19,6 +19,8 @@ class MpiReducer final : public Reducer {
   void max(std::span<double> values) const override;
   void min(std::span<double> values) const override;
   [[nodiscard]] bool any(bool flag) const override;
+  [[nodiscard]] std::vector<char> gather_to_root(std::span<const char> local) const override;
+  void broadcast(std::vector<char>& bytes) const override;
   using Reducer::max;
   using Reducer::min;
   using Reducer::sum;

@@ -1,6 +1,9 @@
 #include "io/run_output.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <tuple>
 #include <stdexcept>
 #include <system_error>
 
@@ -93,10 +96,9 @@ BreakLogWriter::~BreakLogWriter() {
   if (out_) std::fclose(out_);
 }
 
-void BreakLogWriter::write_new(const BondStore& bonds) {
-  if (written_ == bonds.breaks.size()) return;
-  for (; written_ < bonds.breaks.size(); ++written_) {
-    const BreakEvent& b = bonds.breaks[written_];
+void BreakLogWriter::write(const std::vector<BreakEvent>& events) {
+  if (events.empty()) return;
+  for (const BreakEvent& b : events) {
     std::fprintf(out_, "%.10g,%lld,%.10g,%.10g,%.10g,%s,%.8g,%.8g,%.8g,%lld,%lld,%lld\n", b.time,
                  static_cast<long long>(b.step), b.position.x(), b.position.y(), b.position.z(),
                  b.mode == BondFailure::tension ? "tension" : "shear", b.sigma, b.tau, b.radius,
@@ -113,6 +115,7 @@ void RunOutput::run_started(const System& system) {
   run_start_ = last_progress_ = Clock::now();
   run_start_step_ = system.step;
   const auto spheres = system.stats().spheres;  // collective
+  spheres_ = static_cast<double>(spheres);
   const double critical = system.critical_timestep();
   if (!root_) return;
   series_ = std::make_unique<TimeSeriesWriter>(dir_ / "timeseries.csv", system);
@@ -139,9 +142,26 @@ void RunOutput::stage_started(const System& system, const StageProgress& progres
 void RunOutput::write_row(const System& system, const StageProgress& progress) {
   const SystemStats stats = system.stats();
   const double ratio = system.solve_ratio();
+  write_breaks(system);
   if (!root_) return;
   series_->write(system, progress, stats, ratio);
-  if (breaks_) breaks_->write_new(system.bonds);
+}
+
+void RunOutput::write_breaks(const System& system) {
+  if (!scenario_.output.breaks) return;
+  const auto& log = system.bonds.breaks;
+  const std::size_t n_new = log.size() - breaks_written_;
+  const auto* first = reinterpret_cast<const char*>(log.data() + breaks_written_);
+  const std::vector<char> all =
+      system.reducer().gather_to_root(std::span<const char>(first, n_new * sizeof(BreakEvent)));
+  breaks_written_ = log.size();
+  if (!root_ || all.empty()) return;
+  std::vector<BreakEvent> events(all.size() / sizeof(BreakEvent));
+  std::memcpy(static_cast<void*>(events.data()), all.data(), events.size() * sizeof(BreakEvent));
+  std::sort(events.begin(), events.end(), [](const BreakEvent& x, const BreakEvent& y) {
+    return std::tie(x.step, x.a, x.b) < std::tie(y.step, y.a, y.b);
+  });
+  breaks_->write(events);
 }
 
 void RunOutput::step_done(const System& system, const StageProgress& progress) {
@@ -164,7 +184,7 @@ void RunOutput::progress_line(const System& system, const StageProgress& progres
   std::printf("  step %lld  t %.6g s  stage '%s' %s  %.4g steps/s  %.3g particle-steps/s  ETA %s",
               static_cast<long long>(system.step), system.time, progress.stage->name.c_str(),
               progress.fraction >= 0.0 ? (std::to_string(static_cast<int>(100.0 * progress.fraction)) + "%").c_str() : "",
-              rate, rate * static_cast<double>(system.particles.n_owned), duration_text(eta).c_str());
+              rate, rate * spheres_, duration_text(eta).c_str());
   if (progress.solve_ratio >= 0.0) std::printf("  ratio %.3g", progress.solve_ratio);
   std::printf("\n");
   std::fflush(stdout);
@@ -180,13 +200,15 @@ void RunOutput::stage_finished(const System& system, const StageProgress& progre
 }
 
 void RunOutput::run_finished(const System& system) {
+  write_breaks(system);
   if (!root_) return;
-  if (breaks_) breaks_->write_new(system.bonds);
   const double elapsed = std::chrono::duration<double>(Clock::now() - run_start_).count();
   const auto steps = static_cast<double>(system.step - run_start_step_);
-  const double n = static_cast<double>(system.particles.n_owned);
-  std::printf("performance: %.0f spheres x %.0f steps in %.2f s = %.4g particle-steps/s; %lld rebuilds; %s\n", n,
-              steps, elapsed, elapsed > 0.0 ? n * steps / elapsed : 0.0, static_cast<long long>(system.rebuild_count()),
+  const double n = spheres_;
+  std::printf("performance: %.0f spheres x %.0f steps in %.2f s = %.4g particle-steps/s on %d rank(s); %lld rebuilds; "
+              "rank 0: %s\n",
+              n, steps, elapsed, elapsed > 0.0 ? n * steps / elapsed : 0.0, system.reducer().size(),
+              static_cast<long long>(system.rebuild_count()),
               system.timers.summary().c_str());
   std::fflush(stdout);
 }

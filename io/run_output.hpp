@@ -29,18 +29,18 @@ class TimeSeriesWriter {
   std::filesystem::path path_;
 };
 
-/// CSV writer of bond failures, appending the events logged since the last call.
+/// CSV writer of bond failures.
 class BreakLogWriter {
  public:
   explicit BreakLogWriter(const std::filesystem::path& file);
   ~BreakLogWriter();
   BreakLogWriter(const BreakLogWriter&) = delete;
   BreakLogWriter& operator=(const BreakLogWriter&) = delete;
-  void write_new(const BondStore& bonds);
+  /// Writes events (already ordered).
+  void write(const std::vector<BreakEvent>& events);
 
  private:
   std::FILE* out_ = nullptr;
-  std::size_t written_ = 0;
 };
 
 /// The observer a `ballast run` uses: files on rank 0, progress on rank 0's stdout.
@@ -67,7 +67,12 @@ class RunOutput final : public RunObserver {
   std::unique_ptr<BreakLogWriter> breaks_;
   Clock::time_point run_start_, stage_start_, last_progress_;
   std::int64_t run_start_step_ = 0;
+  double spheres_ = 0.0;  ///< global sphere count, for rates
   std::int64_t stage_start_step_ = 0;
+  std::size_t breaks_written_ = 0;  ///< this rank's events already sent to the log
+  /// Gathers this rank's new break events to rank 0 (collective) and writes them in (step, IDs)
+  /// order, so the log does not depend on the rank count.
+  void write_breaks(const System& system);
 };
 
 }  // namespace ballast::io

@@ -539,6 +539,22 @@ void read_mass_scaling(const MapReader& top, spec::Scenario& s) {
   s.mass_scaling.target_step = m.opt_number("target_step", Range::positive, "s");
 }
 
+void read_decomposition(const MapReader& top, spec::Scenario& s) {
+  if (!top.has("decomposition")) return;
+  const MapReader m(top.ctx(), top.at("decomposition"), top.path("decomposition"));
+  m.allow({"method", "rebalance_threshold", "rebalance_every"}, "the decomposition");
+  if (m.has("method")) {
+    s.decomposition.method = m.choice("method", {"bisection", "metis"}) == 0
+                                 ? spec::Decomposition::Method::bisection
+                                 : spec::Decomposition::Method::metis;
+  }
+  s.decomposition.rebalance_threshold =
+      m.number_or("rebalance_threshold", Range::positive, "", s.decomposition.rebalance_threshold);
+  if (s.decomposition.rebalance_threshold < 1.0)
+    m.fail("rebalance_threshold", "expected a ratio of max to mean work of at least 1");
+  s.decomposition.rebalance_every = m.integer_or("rebalance_every", 0, s.decomposition.rebalance_every);
+}
+
 void read_output(const MapReader& top, spec::Scenario& s) {
   if (!top.has("output")) return;
   const MapReader m(top.ctx(), top.at("output"), top.path("output"));
@@ -565,7 +581,8 @@ void for_each_mapping(const MapReader& top, std::string_view key, std::size_t mi
 spec::Scenario read_scenario(const Context& ctx, const YAML::Node& root) {
   const MapReader top(ctx, root, "");
   top.allow({"name", "seed", "domain", "gravity", "timestep", "mass_scaling", "local_damping",
-             "skin", "materials", "contacts", "bonds", "particles", "walls", "stages", "output"},
+             "skin", "materials", "contacts", "bonds", "particles", "walls", "stages", "output",
+             "decomposition"},
             "a scenario");
   spec::Scenario s;
   s.name = top.string("name");
@@ -598,6 +615,7 @@ spec::Scenario read_scenario(const Context& ctx, const YAML::Node& root) {
     s.stages.push_back(read_stage(m, names, !s.bonds.empty(), stage_names));
   });
   read_output(top, s);
+  read_decomposition(top, s);
   return s;
 }
 

@@ -16,6 +16,40 @@ void BondStore::add(ParticleId p, ParticleId q, const BondSection& s, BodyId b_i
   body.push_back(b_id);
 }
 
+void BondStore::append(ParticleId p, ParticleId q, const BondSection& s, const BondState& st, bool is_broken,
+                       BodyId b_id) {
+  add(p, q, s, b_id);
+  state.back() = st;
+  broken.back() = is_broken ? 1 : 0;
+  if (is_broken) ++broken_count_;
+}
+
+void BondStore::keep_only(const std::vector<std::uint8_t>& keep) {
+  std::size_t out = 0;
+  broken_count_ = 0;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (!keep[k]) continue;
+    a[out] = a[k];
+    b[out] = b[k];
+    ia[out] = ia[k];
+    ib[out] = ib[k];
+    section[out] = section[k];
+    state[out] = state[k];
+    broken[out] = broken[k];
+    body[out] = body[k];
+    broken_count_ += broken[out];
+    ++out;
+  }
+  a.resize(out);
+  b.resize(out);
+  ia.resize(out);
+  ib.resize(out);
+  section.resize(out);
+  state.resize(out);
+  broken.resize(out);
+  body.resize(out);
+}
+
 void BondStore::mark_broken(std::size_t k, const BreakEvent& event) {
   if (broken[k]) return;
   broken[k] = 1;

@@ -42,6 +42,10 @@ class BondStore {
   void add(ParticleId p, ParticleId q, const BondSection& s, BodyId b_id);
   /// Marks bond k broken (it is skipped from then on) and logs the event.
   void mark_broken(std::size_t k, const BreakEvent& event);
+  /// Appends a bond with its full state (a bond arriving with its sphere from another rank).
+  void append(ParticleId p, ParticleId q, const BondSection& s, const BondState& st, bool is_broken, BodyId b_id);
+  /// Keeps bond k where keep[k] != 0, in order (bonds that left with their sphere are dropped).
+  void keep_only(const std::vector<std::uint8_t>& keep);
   /// Resolves local indices from IDs; returns the number of bonds whose spheres are missing.
   std::size_t map_indices(const IdMap& ids);
   void clear();

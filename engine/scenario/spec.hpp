@@ -241,6 +241,14 @@ struct Output {
   double progress_seconds = 10.0;        ///< wall-clock seconds between progress lines
 };
 
+/// How the domain is split among MPI ranks (ignored on one rank).
+struct Decomposition {
+  enum class Method { bisection, metis };
+  Method method = Method::bisection;
+  double rebalance_threshold = 1.1;  ///< repartition when max/mean rank work exceeds this
+  std::int64_t rebalance_every = 10;  ///< check every this many neighbour rebuilds (0 = never)
+};
+
 /// The whole scenario.
 struct Scenario {
   std::string name;
@@ -264,6 +272,7 @@ struct Scenario {
   std::vector<Wall> walls;
   std::vector<Stage> stages;
   Output output;
+  Decomposition decomposition;
 };
 
 }  // namespace ballast::spec

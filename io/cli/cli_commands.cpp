@@ -1,5 +1,6 @@
 #include "cli_commands.hpp"
 
+#include "decomposition/mpi_halo.hpp"
 #include "decomposition/mpi_reducer.hpp"
 #include "engine/scenario/builder.hpp"
 #include "engine/scenario/runner.hpp"
@@ -90,13 +91,16 @@ int run_check(const std::vector<std::string>& args) {
 int run_run(const std::vector<std::string>& args) {
   const Options o = parse_options(args, true);
   const mpi::MpiReducer world;
-  if (world.size() > 1) {
-    throw std::runtime_error("this build runs on one rank only; domain decomposition over " +
-                             std::to_string(world.size()) + " ranks is not available yet");
-  }
   const spec::Scenario sc = load(o);
   System system;
   build(sc, system);
+  mpi::DecompositionSettings ds;
+  ds.method = sc.decomposition.method == spec::Decomposition::Method::metis ? mpi::PartitionMethod::metis
+                                                                           : mpi::PartitionMethod::bisection;
+  ds.rebalance_threshold = sc.decomposition.rebalance_threshold;
+  ds.rebalance_every = static_cast<int>(sc.decomposition.rebalance_every);
+  mpi::MpiHalo halo(MPI_COMM_WORLD, ds);
+  system.set_halo(&halo);
   const std::string dir = o.output.empty() ? sc.output.directory : o.output;
   if (world.rank() == 0) io::prepare_output_directory(dir, o.overwrite);
 
@@ -107,6 +111,14 @@ int run_run(const std::vector<std::string>& args) {
   runner.prepare();
   io::RunOutput output(sc, dir, o.quiet);
   runner.run(output);
+  if (world.rank() == 0 && !o.quiet) {
+    const auto& hs = halo.stats();
+    std::printf("decomposition: %d rank(s), %lld exchanges, %lld repartitions, imbalance %.3f, %lld spheres migrated, "
+                "%.3g MB halo traffic on rank 0\n",
+                world.size(), static_cast<long long>(hs.exchanges), static_cast<long long>(hs.repartitions),
+                hs.imbalance, static_cast<long long>(hs.migrated),
+                static_cast<double>(hs.ghost_bytes + hs.exchange_bytes) / 1e6);
+  }
   if (runner.stopped()) {
     std::fprintf(stderr, "ballast: stopped by signal at step %lld\n", static_cast<long long>(system.step));
     return 130;

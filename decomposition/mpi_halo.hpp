@@ -1,0 +1,103 @@
+#pragma once
+// Domain decomposition over MPI ranks: ownership by coarse cells, migration of spheres with their
+// contact histories and bonds, ghost images (periodic ones included), forward and reverse halo
+// updates, and load balancing by the measured work per cell.
+//
+// Communication phases (Cabana's vocabulary):
+//   exchange  (at neighbour rebuilds) migrate owned spheres, then build the ghost plan;
+//   update    (every step)  owned -> ghost copies of position, velocity, angular velocity;
+//   reverse   (every step)  ghost force and torque -> added to the owner, in rank order.
+
+#include "decomposition/byte_buffer.hpp"
+#include "decomposition/mpi_reducer.hpp"
+#include "decomposition/partition.hpp"
+#include "engine/core/particles.hpp"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace ballast::mpi {
+
+/// Settings of the decomposition.
+struct DecompositionSettings {
+  PartitionMethod method = PartitionMethod::bisection;
+  double rebalance_threshold = 1.1;  ///< repartition when max/mean rank work exceeds this
+  int rebalance_every = 10;          ///< check the balance every this many exchanges (0 = never)
+};
+
+/// Communication counters for the performance summary and the weak-scaling check.
+struct HaloStats {
+  std::int64_t exchanges = 0;
+  std::int64_t repartitions = 0;
+  std::int64_t migrated = 0;        ///< spheres received by migration
+  std::int64_t ghost_bytes = 0;     ///< bytes sent by update + reverse, cumulative
+  std::int64_t exchange_bytes = 0;  ///< bytes sent by exchanges, cumulative
+  double imbalance = 1.0;           ///< last measured max/mean work
+};
+
+/// The MPI halo. Correct at any rank count, including 1 (then it only makes periodic images).
+class MpiHalo final : public Halo {
+ public:
+  explicit MpiHalo(MPI_Comm comm = MPI_COMM_WORLD, DecompositionSettings settings = {});
+
+  void exchange(Particles& p, const Domain& domain, double ghost_cutoff, OwnedState& owned) override;
+  void update_ghosts(Particles& p) override;
+  void reverse_forces(Particles& p) override;
+  [[nodiscard]] const Reducer& reducer() const override { return reducer_; }
+
+  [[nodiscard]] const HaloStats& stats() const { return stats_; }
+  [[nodiscard]] const CellPartition& partition() const { return partition_; }
+  /// Forces a balance check (and repartition if needed) at the next exchange.
+  void request_rebalance() { rebalance_due_ = true; }
+
+ private:
+  struct Ghost {
+    std::uint32_t source;  ///< owned index on the sending rank
+    Vec3 shift;            ///< periodic image shift
+  };
+  /// Ghosts this rank sends to one rank (rank == self for periodic self-images).
+  struct SendPlan {
+    int rank;
+    std::vector<Ghost> ghosts;
+  };
+  /// Ghosts this rank holds from one rank: entries [first, first + count).
+  struct RecvPlan {
+    int rank;
+    std::size_t first;
+    std::size_t count;
+  };
+
+  void setup_partition(const Particles& p, const Domain& domain, double cutoff, std::span<const double> work,
+                       bool first);
+  void keep_own(Particles& p, OwnedState& owned);
+  void migrate(Particles& p, OwnedState& owned);
+  void build_ghosts(Particles& p, const Domain& domain);
+  /// Sends send_[r] to every rank r and receives recv_[r]: counts by all-to-all, then
+  /// point-to-point messages for the non-empty ones. Returns bytes sent.
+  std::int64_t all_to_all(int tag);
+  /// Sends send_[r] / receives into recv_[r] for ranks whose sizes are already known.
+  std::int64_t neighbour_exchange(const std::vector<int>& to, const std::vector<int>& from, int tag);
+  std::vector<double> cell_work(const Particles& p, std::span<const double> work) const;
+
+  MpiReducer reducer_;
+  MPI_Comm comm_;
+  int rank_ = 0;
+  int size_ = 1;
+  DecompositionSettings settings_;
+  CellPartition partition_;
+  double grid_cutoff_ = 0.0;
+  Domain grid_domain_;
+  bool distributed_ = false;
+  bool rebalance_due_ = false;
+  HaloStats stats_;
+
+  std::vector<SendPlan> sends_;  ///< by rank, ascending
+  std::vector<RecvPlan> recvs_;  ///< by rank, ascending
+  std::vector<int> send_ranks_, recv_ranks_;  ///< remote ranks of the plans
+  std::vector<ByteBuffer> send_, recv_;       ///< one per rank
+  std::vector<MPI_Request> requests_;
+};
+
+}  // namespace ballast::mpi
