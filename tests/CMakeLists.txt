@@ -36,3 +36,22 @@ ballast_test_suite(io io engine)
 add_test(NAME install.find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install.find_package PROPERTIES LABELS slow TIMEOUT 600)
+
+# MPI tests: one executable with an MPI-aware main, run under mpirun at 1 and 2 ranks (written to
+# pass at any rank count; assertions are reduced over ranks so a failure on one fails all).
+file(GLOB_RECURSE mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/decomposition/*_test.cpp)
+if(mpi_tests)
+  add_executable(decomposition_tests ${mpi_tests} ${CMAKE_CURRENT_SOURCE_DIR}/decomposition/mpi_test_main.cpp)
+  target_link_libraries(decomposition_tests PRIVATE decomposition io engine GTest::gtest ballast_warnings ballast_optimize)
+  target_compile_definitions(decomposition_tests PRIVATE
+    BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BALLAST_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  set(mpi_launch ${MPIEXEC_EXECUTABLE} --oversubscribe)
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(uid STREQUAL "0")
+    list(APPEND mpi_launch --allow-run-as-root)
+  endif()
+  foreach(np 1 2)
+    add_test(NAME decomposition.np${np} COMMAND ${mpi_launch} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:decomposition_tests>)
+    set_tests_properties(decomposition.np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 600 PROCESSORS ${np})
+  endforeach()
+endif()
