@@ -128,8 +128,9 @@ class Parser {
     while (at_section) at_section = parse_section();
 
     if (!atoms_seen_ && data_.atom_count > 0) {
-      fail_at(line_number_, "Atoms", "end of file without an Atoms section, but the header declares " +
-                                         std::to_string(data_.atom_count) + " atoms");
+      fail_at(line_number_, "Atoms",
+              "end of file without an Atoms section, but the header declares " +
+                  std::to_string(data_.atom_count) + " atoms");
     }
     return std::move(data_);
   }
@@ -237,9 +238,10 @@ class Parser {
     const std::string key(name);
     if (name == "Atoms") {
       kind = Kind::atoms;
-      const std::string_view style = hint.substr(0, std::min(hint.size(), hint.find_first_of(" \t")));
+      const std::string_view style = hint.substr(0, hint.find_first_of(" \t"));
       if (!style.empty() && style != "sphere") {
-        fail(key, hint, "atom style " + quoted(style) + " is not supported, expected 'Atoms # sphere'");
+        fail(key, hint,
+             "atom style " + quoted(style) + " is not supported, expected 'Atoms # sphere'");
       }
       if (atoms_seen_) fail(key, name, "a second Atoms section");
       atoms_seen_ = true;
@@ -276,8 +278,9 @@ class Parser {
 
     if (kind == Kind::atoms && lines != data_.atom_count) {
       fail_at(keyword_line, key,
-              "the Atoms section has " + std::to_string(lines) + " lines, but the header declares " +
-                  std::to_string(data_.atom_count) + " atoms");
+              "the Atoms section has " + std::to_string(lines) +
+                  " lines, but the header declares " + std::to_string(data_.atom_count) +
+                  " atoms");
     }
     if (kind == Kind::velocities) {
       const auto missing = std::find(has_velocity_.begin(), has_velocity_.end(), false);

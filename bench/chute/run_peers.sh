@@ -54,7 +54,8 @@ while [[ $# -gt 0 ]]; do
 done
 
 for pair in "np:$np" "steps:$steps" "repeat:$repeat"; do
-  [[ ${pair#*:} =~ ^[1-9][0-9]*$ ]] || die "--${pair%%:*} must be a positive integer, got '${pair#*:}'"
+  [[ ${pair#*:} =~ ^[1-9][0-9]*$ ]] ||
+    die "--${pair%%:*} must be a positive integer, got '${pair#*:}'"
 done
 [[ -d $bench_dir ]] || die "benchmark folder not found: $bench_dir (set BALLAST_SHARED)"
 [[ -f $bench_dir/$data ]] || die "data file not found: $bench_dir/$data"
