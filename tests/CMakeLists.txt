@@ -55,3 +55,8 @@ if(mpi_tests)
     set_tests_properties(decomposition.np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 600 PROCESSORS ${np})
   endforeach()
 endif()
+
+# Weak scaling with oversubscribed ranks (1, 2, 4, 8): exact sphere and bond counts at every size.
+add_test(NAME decomposition.weak_scaling
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/scaling/weak.sh $<TARGET_FILE:ballast>)
+set_tests_properties(decomposition.weak_scaling PROPERTIES LABELS "mpi;slow" TIMEOUT 600)

@@ -9,6 +9,7 @@
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <stdexcept>
@@ -111,13 +112,19 @@ int run_run(const std::vector<std::string>& args) {
   runner.prepare();
   io::RunOutput output(sc, dir, o.quiet);
   runner.run(output);
+  // Communication per rank (collective), for the weak-scaling check and the summary.
+  const auto& hs = halo.stats();
+  const double steps = std::max<double>(1.0, static_cast<double>(system.step));
+  const double bytes = static_cast<double>(hs.ghost_bytes + hs.exchange_bytes) / steps;
+  const double bytes_max = world.max(bytes);
+  const double bytes_min = world.min(bytes);
+  const double owned_max = world.max(static_cast<double>(system.particles.n_owned));
+  const double owned_min = world.min(static_cast<double>(system.particles.n_owned));
   if (world.rank() == 0 && !o.quiet) {
-    const auto& hs = halo.stats();
-    std::printf("decomposition: %d rank(s), %lld exchanges, %lld repartitions, imbalance %.3f, %lld spheres migrated, "
-                "%.3g MB halo traffic on rank 0\n",
+    std::printf("decomposition: %d rank(s), %lld exchanges, %lld repartitions, work imbalance %.3f, owned spheres "
+                "%.0f..%.0f per rank, %lld spheres migrated by rank 0, sent %.4g..%.4g bytes/step per rank\n",
                 world.size(), static_cast<long long>(hs.exchanges), static_cast<long long>(hs.repartitions),
-                hs.imbalance, static_cast<long long>(hs.migrated),
-                static_cast<double>(hs.ghost_bytes + hs.exchange_bytes) / 1e6);
+                hs.imbalance, owned_min, owned_max, static_cast<long long>(hs.migrated), bytes_min, bytes_max);
   }
   if (runner.stopped()) {
     std::fprintf(stderr, "ballast: stopped by signal at step %lld\n", static_cast<long long>(system.step));
