@@ -22,18 +22,25 @@ MaterialIndex material_index(const System& sys, const std::string& name, const s
   return *m;
 }
 
-LinearContactLaw make_contact_law(const spec::Contact& c, const std::string& key) {
-  LinearContactLaw law;
-  if (c.emod) {
+// Both laws take stiffness directly (kn, ks = kn / kratio unless given) or by deformability
+// (emod, kratio); the spec and law types share those field names.
+template <class Law, class Spec>
+void resolve_stiffness(Law& law, const Spec& spec, const std::string& key) {
+  if (spec.emod) {
     law.deformability = true;
-    law.emod = *c.emod;
-    law.kratio = c.kratio;
-  } else if (c.kn) {
-    law.kn = *c.kn;
-    law.ks = c.ks ? *c.ks : *c.kn / c.kratio;
+    law.emod = *spec.emod;
+    law.kratio = spec.kratio;
+  } else if (spec.kn) {
+    law.kn = *spec.kn;
+    law.ks = spec.ks ? *spec.ks : *spec.kn / spec.kratio;
   } else {
     fail(key, "needs either kn or emod");
   }
+}
+
+LinearContactLaw make_contact_law(const spec::Contact& c, const std::string& key) {
+  LinearContactLaw law;
+  resolve_stiffness(law, c, key);
   law.beta_n = c.damping_normal;
   law.beta_s = c.damping_shear;
   law.gamma_n = c.gamma_normal;
@@ -45,16 +52,7 @@ LinearContactLaw make_contact_law(const spec::Contact& c, const std::string& key
 
 ParallelBondLaw make_bond_law(const spec::Bond& b, const std::string& key) {
   ParallelBondLaw law;
-  if (b.emod) {
-    law.deformability = true;
-    law.emod = *b.emod;
-    law.kratio = b.kratio;
-  } else if (b.kn) {
-    law.kn = *b.kn;
-    law.ks = b.ks ? *b.ks : *b.kn / b.kratio;
-  } else {
-    fail(key, "needs either kn or emod");
-  }
+  resolve_stiffness(law, b, key);
   law.gap = b.gap;
   law.radius_multiplier = b.radius_multiplier;
   law.tensile_strength = b.tensile_strength;
