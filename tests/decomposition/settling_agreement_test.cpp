@@ -1,0 +1,154 @@
+// A random packing settling under gravity in a box of plane walls: the decomposed run must be
+// reproducible bit for bit on the same rank count, and agree with one rank to roundoff.
+//
+// Why the 1-rank comparison needs a tolerance: on N ranks a sphere next to a boundary receives
+// part of its contact forces through reverse communication, added after the forces computed on
+// its own rank, so the force sums are associated differently and differ by ~1 ulp. Colliding
+// spheres amplify such differences exponentially (a granular gas is chaotic), so the divergence
+// must be measured early. Measured max |dx| against one rank (np = 2 / 3 / 4), once the spheres
+// hit the floor and each other: 1000 steps ~1e-16 m, 1500 steps ~1e-13 m, 2000 steps 1.3e-11 /
+// 1.3e-10 / 1.8e-11 m, 2500 steps ~2e-7 m, 3000 steps ~5e-5 m (contacts then differ): growth by
+// ~1e5 per 1000 steps. At 2000 steps (0.1 s, 1600 contacts) the bound 1e-6 * diameter (1.2e-8 m)
+// leaves a factor ~100 and still fails for a real error (a missed or doubled contact force moves
+// a sphere by ~1e-6 m within a few steps). The sphere count and IDs are compared exactly.
+#include "decomposition/mpi_halo.hpp"
+#include "engine/scenario/builder.hpp"
+#include "tests/decomposition/gather.hpp"
+#include "tests/decomposition/mpi_expect.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+
+namespace ballast::mpi {
+namespace {
+
+using testing::gather_owned;
+using testing::SphereSample;
+
+constexpr std::int64_t sphere_count = 1500;
+constexpr double r_min = 0.004, r_max = 0.006;  // m
+constexpr double dt = 5e-5;                     // s, ~0.2 of the critical step
+constexpr std::int64_t compare_steps = 2000;
+constexpr std::int64_t settle_steps = 2000;
+constexpr double position_tolerance = 1e-6 * 2.0 * r_max;
+
+spec::Wall plane(const std::string& name, const Vec3& point, const Vec3& normal) {
+  spec::Wall w;
+  w.name = name;
+  w.material = "steel";
+  w.geometry = spec::PlaneGeometry{point, normal};
+  return w;
+}
+
+spec::Scenario scenario() {
+  spec::Scenario sc;
+  sc.seed = 42;
+  sc.materials = {spec::Material{"rock", 2600.0}, spec::Material{"steel", 0.0}};
+  spec::Contact c;
+  c.material_a = c.material_b = "rock";
+  c.kn = 1e4;
+  c.ks = 5e3;
+  c.friction = 0.5;
+  c.damping_normal = 0.3;
+  spec::Contact cw = c;
+  cw.material_b = "steel";
+  sc.contacts = {c, cw};
+  const Vec3 lo(0.0, 0.0, 0.0), hi(0.2, 0.1, 0.14);
+  spec::RandomSource rs;
+  rs.lo = lo;
+  rs.hi = hi;
+  rs.radius_min = r_min;
+  rs.radius_max = r_max;
+  rs.count = sphere_count;
+  spec::ParticleSource src;
+  src.material = "rock";
+  src.kind = rs;
+  sc.particles = {src};
+  sc.walls = {plane("floor", lo, Vec3::UnitZ()), plane("x0", lo, Vec3::UnitX()), plane("x1", hi, -Vec3::UnitX()),
+              plane("y0", lo, Vec3::UnitY()), plane("y1", hi, -Vec3::UnitY())};
+  sc.domain_lo = lo;
+  sc.domain_hi = hi;
+  sc.gravity = Vec3(0.0, 0.0, -9.81);
+  return sc;
+}
+
+/// Runs the packing and returns the owned spheres of all ranks after `steps`, by ID.
+std::vector<SphereSample> settle(MPI_Comm comm, std::int64_t steps, SystemStats* stats = nullptr) {
+  MpiHalo halo(comm);
+  System sys;
+  build_system(scenario(), sys);
+  sys.set_halo(&halo);
+  sys.settings.dt = dt;
+  sys.initialize();
+  sys.run(steps);
+  if (stats) *stats = sys.stats();
+  return gather_owned(sys.particles, comm);
+}
+
+bool ids_are_one_to_n(const std::vector<SphereSample>& s) {
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (s[k].id != static_cast<ParticleId>(k + 1)) return false;
+  return static_cast<std::int64_t>(s.size()) == sphere_count;
+}
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int world_size() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+TEST(SettlingAgreement, RerunOnTheSameRanksIsBitIdentical) {
+  SystemStats first_stats, second_stats;
+  const auto first = settle(MPI_COMM_WORLD, settle_steps, &first_stats);
+  const auto second = settle(MPI_COMM_WORLD, settle_steps, &second_stats);
+  ASSERT_ALL_RANKS(ids_are_one_to_n(first));
+  ASSERT_ALL_RANKS(ids_are_one_to_n(second));
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < first.size(); ++k)
+    if (std::memcmp(first[k].x, second[k].x, sizeof first[k].x) != 0 ||
+        std::memcmp(first[k].v, second[k].v, sizeof first[k].v) != 0)
+      ++differing;
+  EXPECT_ALL_RANKS(differing == 0);
+  EXPECT_ALL_RANKS(first_stats.contacts == second_stats.contacts);
+  // It did settle: most spheres rest on others (a packing, not a gas) and nothing left the box.
+  EXPECT_ALL_RANKS(first_stats.spheres == sphere_count);
+  EXPECT_ALL_RANKS(first_stats.contacts + first_stats.wall_contacts > sphere_count);
+  double z_min = 1.0;
+  for (const auto& s : first) z_min = std::min(z_min, s.x[2]);
+  EXPECT_ALL_RANKS(z_min > 0.0);
+  if (world_rank() == 0)
+    std::printf("[settle] np=%d rerun after %lld steps: %zu of %zu spheres differ (tol: 0, bitwise); "
+                "contacts %lld, wall contacts %lld\n",
+                world_size(), static_cast<long long>(settle_steps), differing, first.size(),
+                static_cast<long long>(first_stats.contacts), static_cast<long long>(first_stats.wall_contacts));
+}
+
+TEST(SettlingAgreement, OneRankAndManyRanksAgreeToRoundoff) {
+  SystemStats one_stats, many_stats;
+  // Every rank runs the 1-rank reference itself: nothing to broadcast.
+  const auto one = settle(MPI_COMM_SELF, compare_steps, &one_stats);
+  const auto many = settle(MPI_COMM_WORLD, compare_steps, &many_stats);
+  ASSERT_ALL_RANKS(ids_are_one_to_n(one));
+  ASSERT_ALL_RANKS(ids_are_one_to_n(many));
+  const double worst = testing::max_position_difference(one, many);
+  EXPECT_ALL_RANKS(worst < position_tolerance);
+  EXPECT_ALL_RANKS(many_stats.spheres == one_stats.spheres);
+  // The spheres were moving and colliding by then, so the agreement is not trivial.
+  EXPECT_ALL_RANKS(one_stats.contacts + one_stats.wall_contacts > 100);
+  if (world_rank() == 0)
+    std::printf("[settle] np=%d vs 1 rank after %lld steps: max |dx| = %.3e m (tol %.1e m = 1e-6 d); "
+                "contacts %lld / %lld, wall contacts %lld / %lld\n",
+                world_size(), static_cast<long long>(compare_steps), worst, position_tolerance,
+                static_cast<long long>(many_stats.contacts), static_cast<long long>(one_stats.contacts),
+                static_cast<long long>(many_stats.wall_contacts), static_cast<long long>(one_stats.wall_contacts));
+}
+
+}  // namespace
+}  // namespace ballast::mpi
