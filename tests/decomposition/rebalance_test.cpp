@@ -1,0 +1,160 @@
+// Load balancing: spheres spread over a tall column fall into a pile at its bottom, so the
+// partition built at the start (on the spread spheres) leaves the upper ranks idle. With
+// rebalancing on, the halo must repartition and end balanced to its threshold; with it off
+// (threshold infinite, so the balance is still measured), the imbalance must stay large.
+//
+// The column is narrow (4 x 4 coarse cells across) and tall, so every method can balance it: the
+// pile is ~13 cell layers deep per rank, so whole layers give a balance within ~4 % per rank,
+// below the 10 % threshold. The sphere count grows with the rank count to keep that true.
+#include "decomposition/mpi_halo.hpp"
+#include "engine/scenario/builder.hpp"
+#include "tests/decomposition/gather.hpp"
+#include "tests/decomposition/mpi_expect.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <limits>
+
+namespace ballast::mpi {
+namespace {
+
+constexpr double r_min = 0.003, r_max = 0.004;  // m
+constexpr double width = 0.04;                  // m, column cross-section width x width
+constexpr double height = 0.9;                  // m, the spheres start spread over all of it
+constexpr double dt = 2e-5;                     // s, ~0.2 of the critical step
+constexpr std::int64_t steps = 8000;            // 0.16 s: the top spheres have fallen ~0.26 m
+constexpr double threshold = 1.1;
+
+int world_size() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+spec::Wall plane(const std::string& name, const Vec3& point, const Vec3& normal) {
+  spec::Wall w;
+  w.name = name;
+  w.material = "steel";
+  w.geometry = spec::PlaneGeometry{point, normal};
+  return w;
+}
+
+spec::Scenario scenario(std::int64_t count) {
+  spec::Scenario sc;
+  sc.seed = 7;
+  sc.materials = {spec::Material{"rock", 2600.0}, spec::Material{"steel", 0.0}};
+  spec::Contact c;
+  c.material_a = c.material_b = "rock";
+  c.kn = 5e4;
+  c.ks = 2.5e4;
+  c.friction = 0.5;
+  c.damping_normal = 0.5;
+  spec::Contact cw = c;
+  cw.material_b = "steel";
+  sc.contacts = {c, cw};
+  const Vec3 lo(0.0, 0.0, 0.0), hi(width, width, height);
+  spec::RandomSource rs;
+  rs.lo = lo;
+  rs.hi = hi;
+  rs.radius_min = r_min;
+  rs.radius_max = r_max;
+  rs.count = count;
+  spec::ParticleSource src;
+  src.material = "rock";
+  src.kind = rs;
+  sc.particles = {src};
+  sc.walls = {plane("floor", lo, Vec3::UnitZ()), plane("x0", lo, Vec3::UnitX()), plane("x1", hi, -Vec3::UnitX()),
+              plane("y0", lo, Vec3::UnitY()), plane("y1", hi, -Vec3::UnitY())};
+  sc.domain_lo = lo;
+  sc.domain_hi = hi;
+  sc.gravity = Vec3(0.0, 0.0, -20.0);
+  return sc;
+}
+
+struct Outcome {
+  HaloStats halo;
+  double count_imbalance = 1.0;  ///< max / mean owned spheres per rank, measured by the test
+  /// max / mean of (owned spheres + their listed pairs) per rank at the end, measured by the test
+  /// from the neighbour list (the halo's work measure, which also counts bonds: none here)
+  double work_imbalance = 1.0;
+  std::int64_t spheres = 0;
+  bool ids_unique = false;
+  double start_height = 0.0;  ///< mean sphere height at the start, m
+  double mean_height = 0.0;   ///< at the end, m
+};
+
+double mean_height(const std::vector<testing::SphereSample>& all) {
+  double sum = 0.0;
+  for (const auto& s : all) sum += s.x[2];
+  return all.empty() ? 0.0 : sum / static_cast<double>(all.size());
+}
+
+Outcome run(PartitionMethod method, bool rebalance, std::int64_t count) {
+  DecompositionSettings settings;
+  settings.method = method;
+  settings.rebalance_every = 5;
+  settings.rebalance_threshold = rebalance ? threshold : std::numeric_limits<double>::infinity();
+  MpiHalo halo(MPI_COMM_WORLD, settings);
+  System sys;
+  build_system(scenario(count), sys);
+  sys.set_halo(&halo);
+  sys.settings.dt = dt;
+  sys.initialize();
+  Outcome out;
+  out.start_height = mean_height(testing::gather_owned(sys.particles, MPI_COMM_WORLD));
+  sys.run(steps);
+  out.halo = halo.stats();
+  out.spheres = sys.stats().spheres;
+  const auto all = testing::gather_owned(sys.particles, MPI_COMM_WORLD);
+  out.ids_unique = static_cast<std::int64_t>(all.size()) == count;
+  for (std::size_t k = 0; k < all.size(); ++k) out.ids_unique = out.ids_unique && all[k].id == static_cast<ParticleId>(k + 1);
+  out.mean_height = mean_height(all);
+  const double mine = static_cast<double>(sys.particles.n_owned);
+  const double most = sys.reducer().max(mine);
+  out.count_imbalance = most / (static_cast<double>(count) / world_size());
+  const double work = mine + static_cast<double>(sys.neighbors().pair_count());
+  out.work_imbalance = sys.reducer().max(work) / (sys.reducer().sum(work) / world_size());
+  return out;
+}
+
+void check_method(PartitionMethod method, const char* name) {
+  const int ranks = world_size();
+  const std::int64_t count = 600 * std::max(ranks, 2);
+  const Outcome on = run(method, true, count);
+  const Outcome off = run(method, false, count);
+  for (const Outcome* o : {&on, &off}) {
+    EXPECT_ALL_RANKS(o->spheres == count);
+    EXPECT_ALL_RANKS(o->ids_unique);
+  }
+  // The spheres did fall: their mean height (half the column at the start) dropped by a fifth
+  // at least (the pile is deeper at more ranks, since the count grows with them).
+  EXPECT_ALL_RANKS(on.mean_height < 0.8 * on.start_height);
+  if (ranks >= 2) {
+    EXPECT_ALL_RANKS(on.halo.repartitions >= 1);
+    EXPECT_ALL_RANKS(on.halo.imbalance <= threshold);
+    // Measured independently at the very end: the spheres have moved for up to 5 exchanges
+    // (~25 steps) since the last balance check, hence 0.02 of slack.
+    EXPECT_ALL_RANKS(on.work_imbalance <= threshold + 0.02);
+    EXPECT_ALL_RANKS(off.halo.repartitions == 0);
+    EXPECT_ALL_RANKS(off.halo.imbalance > threshold);
+    EXPECT_ALL_RANKS(off.halo.imbalance > on.halo.imbalance);
+  } else {
+    EXPECT_ALL_RANKS(on.halo.imbalance == 1.0);  // one rank is always balanced
+  }
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("[rebalance] np=%d %s, %lld spheres: on: %lld repartitions, imbalance %.3f (tol <= %.2f), "
+                "end work imbalance %.3f (tol <= %.2f), owned-count imbalance %.3f; off: imbalance %.3f, end work %.3f, owned-count %.3f; mean height %.3f -> %.3f m\n",
+                ranks, name, static_cast<long long>(count), static_cast<long long>(on.halo.repartitions),
+                on.halo.imbalance, threshold, on.work_imbalance, threshold + 0.02, on.count_imbalance, off.halo.imbalance, off.work_imbalance, off.count_imbalance, on.start_height,
+                on.mean_height);
+}
+
+TEST(Rebalance, BisectionFollowsThePileToTheBottom) { check_method(PartitionMethod::bisection, "bisection"); }
+
+TEST(Rebalance, MetisFollowsThePileToTheBottom) { check_method(PartitionMethod::metis, "metis"); }
+
+}  // namespace
+}  // namespace ballast::mpi
