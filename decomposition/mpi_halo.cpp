@@ -125,7 +125,14 @@ void MpiHalo::setup_partition(const Particles& p, const Domain& domain, double c
 
 void MpiHalo::exchange(Particles& p, const Domain& domain, double ghost_cutoff, OwnedState& owned) {
   p.drop_ghosts();
-  for (std::size_t i = 0; i < p.n_owned; ++i) domain.wrap(p.x[i]);
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    domain.wrap(p.x[i]);
+    // Wrapping lo - tiny rounds to exactly hi, the same point as lo. Left at hi, the sphere would
+    // be owned and imaged as one of cell 0 while sitting a box length away from it, and its
+    // contacts across the periodic face would be missed: store it at lo.
+    for (int k = 0; k < 3; ++k)
+      if (domain.periodic[k] && p.x[i][k] >= domain.hi[k]) p.x[i][k] = domain.lo[k];
+  }
   const bool first = !distributed_;
   setup_partition(p, domain, ghost_cutoff, owned.work, first);
   if (first) {

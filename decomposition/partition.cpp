@@ -27,7 +27,11 @@ void CellPartition::set_grid(const Domain& domain, double min_cell, int ranks) {
 
 std::array<int, 3> CellPartition::coords_of(const Vec3& x) const {
   std::array<int, 3> c{};
-  for (int k = 0; k < 3; ++k) c[k] = static_cast<int>(std::floor((x[k] - domain_.lo[k]) / size_[k]));
+  for (int k = 0; k < 3; ++k) {
+    c[k] = static_cast<int>(std::floor((x[k] - domain_.lo[k]) / size_[k]));
+    // The division may round a position just below hi up to cell dims: inside is inside.
+    if (c[k] == dims_[k] && x[k] < domain_.hi[k]) c[k] = dims_[k] - 1;
+  }
   return c;
 }
 

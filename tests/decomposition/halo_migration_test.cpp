@@ -251,6 +251,39 @@ TEST(HaloMigration, DrivenSpheresExistOnceAtTheirExactPositionAndAreGhostedWhere
   }
 }
 
+// A sphere just below the low periodic face wraps to lo - 1e-17 + L, which rounds to exactly hi:
+// the same point as lo, but if stored as hi the sphere is owned and imaged as one of cell 0 while
+// sitting a box length away from it, and its contacts across the periodic face are lost (they
+// were, before the fix in MpiHalo::exchange). Sphere 2 near hi and sphere 3 near lo are each
+// 0.015 m from it (overlap 5 mm): both contacts must be found, and its images must be where the
+// cells near hi (other ranks' or its own) need them. Checked right after the first exchange.
+TEST(HaloMigration, SphereWrappedOntoTheUpperPeriodicFaceKeepsItsContactsAndGhosts) {
+  std::vector<spec::ExplicitSphere> spheres(3);
+  spheres[0].position = Vec3(-1e-17, 0.5, 0.5);
+  spheres[1].position = Vec3(box - 0.015, 0.5, 0.5);
+  spheres[2].position = Vec3(0.015, 0.5, 0.5);
+  for (auto& e : spheres) {
+    e.radius = 0.01;
+    e.fixity = fix_all;
+  }
+  ASSERT_EQ(-1e-17 + box, box);  // the premise: wrapping rounds onto the upper face
+  Model model(scenario(spheres, small_skin), MPI_COMM_WORLD);
+  const auto all = gather_owned(model.sys.particles, MPI_COMM_WORLD);
+  ASSERT_ALL_RANKS(all.size() == 3);
+  EXPECT_ALL_RANKS(all[0].x[0] >= 0.0 && all[0].x[0] < box);  // stored inside [lo, hi)
+  EXPECT_ALL_RANKS(model.sys.stats().contacts == 2);
+  std::int64_t required = 0;
+  EXPECT_ALL_RANKS(check_ghosts(model.sys.particles, model.halo.partition(), all, world_rank(), required) == 0);
+  // Sphere 1 at x = 0 must be imaged at x = box on every rank owning cells next to that point
+  // (sphere 2's rank among them); check_ghosts covers it too, this names the case.
+  const Particles& p = model.sys.particles;
+  const bool needs_high_image = near_my_cells(model.halo.partition(), Vec3(box, 0.5, 0.5), world_rank());
+  bool has_high_image = false;
+  for (std::size_t g = p.n_owned; g < p.size(); ++g)
+    has_high_image = has_high_image || (p.id[g] == 1 && std::abs(p.x[g][0] - box) <= 1e-12);
+  EXPECT_ALL_RANKS(!needs_high_image || has_high_image);
+}
+
 /// Shear force of the contact (1, 2) and the rank holding its history (-1 if none does).
 std::pair<Vec3, int> pair_shear(const System& sys, MPI_Comm comm) {
   ContactHistory h(3);
