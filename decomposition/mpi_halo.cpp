@@ -18,6 +18,7 @@ constexpr int tag_migrate = 101;
 constexpr int tag_ghost_build = 102;
 constexpr int tag_update = 103;
 constexpr int tag_reverse = 104;
+constexpr int tag_reverse_sum = 105;
 
 /// Appends every field of sphere i to `buf`.
 void pack_sphere(Particles& p, std::size_t i, ByteBuffer& buf) {
@@ -412,6 +413,34 @@ void MpiHalo::reverse_forces(Particles& p) {
     p.f[i].setZero();
     p.t[i].setZero();
   }
+}
+
+void MpiHalo::reverse_sum(std::span<double> values, std::size_t width) {
+  // The same plan and order as reverse_forces(), with `width` doubles per ghost.
+  for (const RecvPlan& r : recvs_) {
+    if (r.rank == rank_) continue;
+    ByteBuffer& b = send_[static_cast<std::size_t>(r.rank)];
+    b.clear();
+    for (std::size_t g = 0; g < r.count; ++g)
+      for (std::size_t c = 0; c < width; ++c) b.put(values[(r.first + g) * width + c]);
+  }
+  for (const SendPlan& s : sends_)
+    if (s.rank != rank_) recv_[static_cast<std::size_t>(s.rank)].resize(s.ghosts.size() * width * sizeof(double));
+  stats_.ghost_bytes += neighbour_exchange(recv_ranks_, send_ranks_, tag_reverse_sum);
+  for (const SendPlan& s : sends_) {
+    if (s.rank == rank_) {
+      const auto& self = *std::find_if(recvs_.begin(), recvs_.end(), [&](const RecvPlan& r) { return r.rank == rank_; });
+      for (std::size_t g = 0; g < s.ghosts.size(); ++g)
+        for (std::size_t c = 0; c < width; ++c)
+          values[s.ghosts[g].source * width + c] += values[(self.first + g) * width + c];
+      continue;
+    }
+    ByteBuffer& b = recv_[static_cast<std::size_t>(s.rank)];
+    for (const Ghost& g : s.ghosts)
+      for (std::size_t c = 0; c < width; ++c) values[g.source * width + c] += b.get<double>();
+  }
+  const std::size_t owned_end = recvs_.empty() ? values.size() / width : recvs_.front().first;
+  for (std::size_t k = owned_end * width; k < values.size(); ++k) values[k] = 0.0;
 }
 
 std::int64_t MpiHalo::all_to_all(int tag) {

@@ -45,6 +45,7 @@ class MpiHalo final : public Halo {
   void exchange(Particles& p, const Domain& domain, double ghost_cutoff, OwnedState& owned) override;
   void update_ghosts(Particles& p) override;
   void reverse_forces(Particles& p) override;
+  void reverse_sum(std::span<double> values, std::size_t width) override;
   [[nodiscard]] const Reducer& reducer() const override { return reducer_; }
 
   [[nodiscard]] const HaloStats& stats() const { return stats_; }

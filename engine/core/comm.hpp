@@ -78,6 +78,9 @@ class Halo {
   virtual void update_ghosts(Particles& p) = 0;
   /// Adds the force and torque accumulated on ghosts back to their owners, then zeroes them.
   virtual void reverse_forces(Particles& p) = 0;
+  /// Adds the ghost entries of `values` (`width` doubles per sphere, indexed like the particle
+  /// arrays) to their owners, as reverse_forces() does for forces, then zeroes them. Collective.
+  virtual void reverse_sum(std::span<double> values, std::size_t width) = 0;
   /// The reductions that go with this halo's ranks.
   [[nodiscard]] virtual const Reducer& reducer() const = 0;
 };

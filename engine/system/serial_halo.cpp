@@ -65,4 +65,14 @@ void SerialHalo::reverse_forces(Particles& p) {
   }
 }
 
+void SerialHalo::reverse_sum(std::span<double> values, std::size_t width) {
+  const std::size_t n = values.size() / width - source_.size();
+  for (std::size_t g = 0; g < source_.size(); ++g) {
+    for (std::size_t c = 0; c < width; ++c) {
+      values[source_[g] * width + c] += values[(n + g) * width + c];
+      values[(n + g) * width + c] = 0.0;
+    }
+  }
+}
+
 }  // namespace ballast

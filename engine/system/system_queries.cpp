@@ -91,6 +91,10 @@ void System::sphere_stiffness(std::vector<double>& k_tran, std::vector<double>& 
       k_rot[i] += s.kn * s.inertia() + s.ks * s.area() * p.radius[i] * p.radius[i];
     }
   }
+  // Contacts and bonds with a ghost partner left that partner's share on the ghost: add it to
+  // the owner (on its rank, or the periodic original), or the result depends on the ghosts.
+  halo_->reverse_sum(k_tran, 1);
+  halo_->reverse_sum(k_rot, 1);
   // Walls: a sphere touching a wall gets that contact's stiffness.
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     // A sphere with no contact yet is given one contact with its own kind (or a wall), so the

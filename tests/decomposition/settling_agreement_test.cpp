@@ -42,7 +42,7 @@ spec::Wall plane(const std::string& name, const Vec3& point, const Vec3& normal)
   return w;
 }
 
-spec::Scenario scenario() {
+spec::Scenario scenario(bool overlapping = false) {
   spec::Scenario sc;
   sc.seed = 42;
   sc.materials = {spec::Material{"rock", 2600.0}, spec::Material{"steel", 0.0}};
@@ -62,6 +62,7 @@ spec::Scenario scenario() {
   rs.radius_min = r_min;
   rs.radius_max = r_max;
   rs.count = sphere_count;
+  rs.allow_overlap = overlapping;
   spec::ParticleSource src;
   src.material = "rock";
   src.kind = rs;
@@ -148,6 +149,57 @@ TEST(SettlingAgreement, OneRankAndManyRanksAgreeToRoundoff) {
                 world_size(), static_cast<long long>(compare_steps), worst, position_tolerance,
                 static_cast<long long>(many_stats.contacts), static_cast<long long>(one_stats.contacts),
                 static_cast<long long>(many_stats.wall_contacts), static_cast<long long>(one_stats.wall_contacts));
+}
+
+/// Inertial mass and moment of every sphere after density scaling, by ID.
+struct ScaledMass {
+  ParticleId id = 0;
+  double mass = 0.0, inertia = 0.0;
+  double physical_mass = 0.0;
+};
+
+std::vector<ScaledMass> scaled_masses(MPI_Comm comm) {
+  MpiHalo halo(comm);
+  System sys;
+  build_system(scenario(true), sys);
+  sys.set_halo(&halo);
+  sys.prepare();
+  // A target step 10x the physical critical one: most spheres with contacts get heavier.
+  sys.scale_inertia_for_step(10.0 * sys.critical_timestep(), 0.8);
+  std::vector<ScaledMass> local;
+  for (std::size_t i = 0; i < sys.particles.n_owned; ++i)
+    local.push_back(ScaledMass{sys.particles.id[i], 1.0 / sys.particles.inv_mass[i], 1.0 / sys.particles.inv_inertia[i],
+                               sys.particles.mass[i]});
+  auto all = testing::allgather(std::span<const ScaledMass>(local), comm);
+  std::sort(all.begin(), all.end(), [](const ScaledMass& a, const ScaledMass& b) { return a.id < b.id; });
+  return all;
+}
+
+// Density scaling sizes each sphere's inertia from the stiffness of all its contacts and bonds.
+// A contact with a lower-ID partner on another rank is evaluated there, so its stiffness must be
+// reverse-communicated like a force; otherwise spheres next to a rank boundary come out lighter
+// than on one rank (they did, before System::sphere_stiffness reverse-summed its ghost entries:
+// by up to 67 % at 2 and 3 ranks). The stiffness sums now differ only in order: 1e-12 relative.
+TEST(SettlingAgreement, DensityScalingDoesNotDependOnTheDecomposition) {
+  const auto one = scaled_masses(MPI_COMM_SELF);
+  const auto many = scaled_masses(MPI_COMM_WORLD);
+  ASSERT_ALL_RANKS(one.size() == static_cast<std::size_t>(sphere_count) && many.size() == one.size());
+  double worst = 0.0;
+  std::size_t scaled = 0;
+  bool ids_match = true;
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    ids_match = ids_match && one[k].id == many[k].id;
+    worst = std::max(worst, std::abs(many[k].mass / one[k].mass - 1.0));
+    worst = std::max(worst, std::abs(many[k].inertia / one[k].inertia - 1.0));
+    if (one[k].mass > 1.5 * one[k].physical_mass) ++scaled;
+  }
+  EXPECT_ALL_RANKS(scaled > static_cast<std::size_t>(sphere_count) / 2);  // the scaling did act
+  EXPECT_ALL_RANKS(ids_match);
+  EXPECT_ALL_RANKS(worst <= 1e-12);
+  if (world_rank() == 0)
+    std::printf("[settle] np=%d density scaling vs 1 rank: max relative difference of inertial mass and "
+                "inertia %.3e (tol 1e-12), %zu of %zu spheres scaled\n",
+                world_size(), worst, scaled, one.size());
 }
 
 }  // namespace
