@@ -106,8 +106,10 @@ struct Outcome {
   SystemStats stats;
 };
 
-Outcome run(MPI_Comm comm) {
-  MpiHalo halo(comm);
+Outcome run(MPI_Comm comm, PartitionMethod method) {
+  DecompositionSettings settings;
+  settings.method = method;
+  MpiHalo halo(comm, settings);
   System sys;
   build_system(scenario(), sys);
   sys.set_halo(&halo);
@@ -137,9 +139,9 @@ Outcome run(MPI_Comm comm) {
   return out;
 }
 
-TEST(BondedFailure, SameBondsBreakAtTheSameStepsOnAnyRankCount) {
-  const Outcome ref = run(MPI_COMM_SELF);
-  const Outcome par = run(MPI_COMM_WORLD);
+void check_against_reference(PartitionMethod method, const char* name) {
+  const Outcome ref = run(MPI_COMM_SELF, PartitionMethod::bisection);
+  const Outcome par = run(MPI_COMM_WORLD, method);
 
   // The reference itself: bonds did break, but not all (the loading is not a blow-up).
   // Bonds of a touching cubic lattice nx x ny x nz: (nx-1) ny nz + nx (ny-1) nz + nx ny (nz-1).
@@ -176,9 +178,9 @@ TEST(BondedFailure, SameBondsBreakAtTheSameStepsOnAnyRankCount) {
     EXPECT_ALL_RANKS(par.cross_rank_bonds > 0);
   }
   if (rank == 0) {
-    std::printf("[bonds] np=%d installed %lld, broken %zu (reference %zu: cluster %lld, strip %lld), first at step "
+    std::printf("[bonds] np=%d %s: installed %lld, broken %zu (reference %zu: cluster %lld, strip %lld), first at step "
                 "%lld, last at %lld, identical prefix %zu, cross-rank bond samples %lld\n",
-                size, static_cast<long long>(par.installed), par.breaks.size(), ref.breaks.size(),
+                size, name, static_cast<long long>(par.installed), par.breaks.size(), ref.breaks.size(),
                 static_cast<long long>(cluster_breaks), static_cast<long long>(strip_breaks),
                 ref.breaks.empty() ? -1LL : static_cast<long long>(ref.breaks.front().step),
                 ref.breaks.empty() ? -1LL : static_cast<long long>(ref.breaks.back().step), first_difference,
@@ -192,6 +194,12 @@ TEST(BondedFailure, SameBondsBreakAtTheSameStepsOnAnyRankCount) {
     }
   }
 }
+
+TEST(BondedFailure, SameBondsBreakAtTheSameStepsWithBisection) {
+  check_against_reference(PartitionMethod::bisection, "bisection");
+}
+
+TEST(BondedFailure, SameBondsBreakAtTheSameStepsWithMetis) { check_against_reference(PartitionMethod::metis, "metis"); }
 
 }  // namespace
 }  // namespace ballast::mpi
