@@ -3,8 +3,9 @@
 // rebalancing on, the halo must repartition and end balanced to its threshold; with it off
 // (threshold infinite, so the balance is still measured), the imbalance must stay large.
 //
-// The column is narrow (4 x 4 coarse cells across) and tall, so every method can balance it: the
-// pile is ~13 cell layers deep per rank, so whole layers give a balance within ~4 % per rank,
+// The column is narrow (4 x 4 coarse cells of 8.7 mm across) and tall, so whole cell layers can
+// balance it: by the end the spheres fill the lowest ~0.5 m (mean height 0.45 m -> 0.24 m at
+// 2 ranks), ~25 layers per rank at 2 ranks and ~16 at 4, so a layer is a few % of a rank's work,
 // below the 10 % threshold. The sphere count grows with the rank count to keep that true.
 #include "decomposition/mpi_halo.hpp"
 #include "engine/scenario/builder.hpp"
