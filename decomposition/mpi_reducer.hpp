@@ -7,8 +7,9 @@
 
 namespace ballast::mpi {
 
-/// Reducer over an MPI communicator. Sums are done with MPI_Allreduce; for bit-reproducible
-/// results at a fixed rank count the reduction order of Open MPI's default algorithm is fixed.
+/// Reducer over an MPI communicator. Sums use MPI_Allreduce, whose reduction order in Open MPI
+/// depends only on the rank count and message size: reruns at a fixed rank count are
+/// bit-identical (the tests check it), though the MPI standard itself does not promise it.
 class MpiReducer final : public Reducer {
  public:
   explicit MpiReducer(MPI_Comm comm = MPI_COMM_WORLD);

@@ -52,7 +52,7 @@ if(mpi_tests)
   endif()
   foreach(np 1 2)
     add_test(NAME decomposition.np${np} COMMAND ${mpi_launch} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:decomposition_tests>)
-    set_tests_properties(decomposition.np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 600 PROCESSORS ${np})
+    set_tests_properties(decomposition.np${np} PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS ${np})
   endforeach()
 endif()
 

@@ -21,7 +21,7 @@ class Reducer {
   virtual ~Reducer() = default;
   [[nodiscard]] virtual int rank() const { return 0; }
   [[nodiscard]] virtual int size() const { return 1; }
-  /// Sums in place over ranks, in rank order so the result is reproducible.
+  /// Sums in place over ranks; the same inputs at the same rank count give the same bits.
   virtual void sum(std::span<double> /*values*/) const {}
   virtual void sum(std::span<std::int64_t> /*values*/) const {}
   virtual void max(std::span<double> /*values*/) const {}
