@@ -27,6 +27,8 @@ struct LinearContactLaw {
   double mu = 0.0;             ///< friction coefficient
   bool no_tension = false;     ///< clamp the total normal force at zero
 
+  friend bool operator==(const LinearContactLaw&, const LinearContactLaw&) = default;
+
   /// Doubles of history per contact: the shear force vector.
   static constexpr int history_size = 3;
 
@@ -59,16 +61,34 @@ inline double critical_part(double beta, double m, double k) {
   return beta > 0.0 ? 2.0 * beta * std::sqrt(m * k) : 0.0;
 }
 
-/// Evaluates the linear law. `shear` is the contact's shear-force history (force on j, N): it is
-/// first rotated into the current contact plane (keeping its magnitude), then incremented by
-/// -ks * v_t * dt, then limited by mu times the normal spring force. The shear dashpot is
-/// inactive while sliding (PFC's rule).
-[[gnu::always_inline]] inline ContactResult evaluate_linear(const LinearContactLaw& law, const Vec3& n, double overlap,
-                                     const Vec3& v_rel, double m_eff, double kn, double ks,
-                                     double dt, Vec3& shear) {
-  ContactResult out;
-  const double vn = v_rel.dot(n);
-  const Vec3 vt = v_rel - vn * n;
+/// Three plain doubles for the hot contact kernel. GCC builds Eigen's two-lane packets from
+/// scalars through the stack, and the wide reload after two narrow stores stalls on store
+/// forwarding; with plain scalars that cannot happen.
+struct Scalar3 {
+  double x, y, z;
+};
+
+/// What the scalar kernel produces (the same as ContactResult, in plain doubles).
+struct ScalarContactResult {
+  Scalar3 force;
+  double normal_force;
+  double slip_energy;
+  double dashpot_energy;
+  bool sliding;
+};
+
+/// Evaluates the linear law. `shear` is the contact's shear-force history (force on j, N, three
+/// doubles): it is first rotated into the current contact plane (keeping its magnitude), then
+/// incremented by -ks * v_t * dt, then limited by mu times the normal spring force. The shear
+/// dashpot is inactive while sliding (PFC's rule).
+[[gnu::always_inline]] inline ScalarContactResult evaluate_linear_scalar(
+    const LinearContactLaw& law, const Scalar3& n, double overlap, const Scalar3& v_rel, double m_eff,
+    double kn, double ks, double dt, double* shear) {
+  ScalarContactResult out{};
+  const double vn = v_rel.x * n.x + v_rel.y * n.y + v_rel.z * n.z;
+  const double vtx = v_rel.x - vn * n.x;
+  const double vty = v_rel.y - vn * n.y;
+  const double vtz = v_rel.z - vn * n.z;
 
   // Normal: spring plus dashpot; critical damping coefficient 2 sqrt(m k).
   const double fn_spring = kn * overlap;
@@ -78,32 +98,70 @@ inline double critical_part(double beta, double m, double k) {
   const double fn = fn_spring + fn_dash;
 
   // Shear: rotate the spring into the new plane, increment, slip.
-  const double old_mag2 = shear.squaredNorm();
-  shear -= shear.dot(n) * n;
+  double sx = shear[0], sy = shear[1], sz = shear[2];
+  const double old_mag2 = sx * sx + sy * sy + sz * sz;
+  const double sn = sx * n.x + sy * n.y + sz * n.z;
+  sx -= sn * n.x;
+  sy -= sn * n.y;
+  sz -= sn * n.z;
   if (old_mag2 > 0.0) {
-    const double new_mag2 = shear.squaredNorm();
-    if (new_mag2 > 0.0) shear *= std::sqrt(old_mag2 / new_mag2);
+    const double new_mag2 = sx * sx + sy * sy + sz * sz;
+    if (new_mag2 > 0.0) {
+      const double keep = std::sqrt(old_mag2 / new_mag2);
+      sx *= keep;
+      sy *= keep;
+      sz *= keep;
+    }
   }
-  const Vec3 shear_old = shear;
-  shear -= ks * dt * vt;
+  const double ox = sx, oy = sy, oz = sz;
+  const double ks_dt = ks * dt;
+  sx -= ks_dt * vtx;
+  sy -= ks_dt * vty;
+  sz -= ks_dt * vtz;
   const double limit = law.mu * std::max(fn_spring, 0.0);
-  const double mag2 = shear.squaredNorm();
-  Vec3 fs_dash = Vec3::Zero();
-  if (mag2 > limit * limit) {
-    out.sliding = true;
-    shear *= (mag2 > 0.0) ? limit / std::sqrt(mag2) : 0.0;
-    // Work of the relative motion not stored in the spring went into slip.
-    const double work = -0.5 * (shear_old + shear).dot(vt) * dt;
-    const double stored = (shear.squaredNorm() - shear_old.squaredNorm()) / (2.0 * ks);
-    out.slip_energy = std::max(work - stored, 0.0);
-  } else {
-    const double cs = critical_part(law.beta_s, m_eff, ks) + m_eff * law.gamma_s;
-    fs_dash = -cs * vt;
-  }
+  const double mag2 = sx * sx + sy * sy + sz * sz;
+  // Sliding or not is computed without a branch: in a flowing packing it is unpredictable, and
+  // a mispredict stops the next contacts from overlapping with this one. Both outcomes are
+  // evaluated and the right one selected; the selected values are those of the branchy form.
+  const bool sliding = mag2 > limit * limit;
+  const double slide_scale = (mag2 > 0.0) ? limit / std::sqrt(mag2) : 0.0;
+  const double scale = sliding ? slide_scale : 1.0;
+  sx *= scale;
+  sy *= scale;
+  sz *= scale;
+  // Work of the relative motion not stored in the spring went into slip.
+  const double work = -0.5 * ((ox + sx) * vtx + (oy + sy) * vty + (oz + sz) * vtz) * dt;
+  const double stored = ((sx * sx + sy * sy + sz * sz) - (ox * ox + oy * oy + oz * oz)) / (2.0 * ks);
+  out.sliding = sliding;
+  out.slip_energy = sliding ? std::max(work - stored, 0.0) : 0.0;
+  // The shear dashpot acts only while sticking.
+  const double cs = sliding ? 0.0 : critical_part(law.beta_s, m_eff, ks) + m_eff * law.gamma_s;
+  const double dx = -cs * vtx;  // shear dashpot force
+  const double dy = -cs * vty;
+  const double dz = -cs * vtz;
 
-  out.force = fn * n + shear + fs_dash;
+  shear[0] = sx;
+  shear[1] = sy;
+  shear[2] = sz;
+  out.force = Scalar3{fn * n.x + sx + dx, fn * n.y + sy + dy, fn * n.z + sz + dz};
   out.normal_force = fn;
-  out.dashpot_energy = -(fn_dash * vn + fs_dash.dot(vt)) * dt;
+  out.dashpot_energy = -(fn_dash * vn + (dx * vtx + dy * vty + dz * vtz)) * dt;
+  return out;
+}
+
+/// evaluate_linear_scalar() on Eigen vectors (walls, tests).
+inline ContactResult evaluate_linear(const LinearContactLaw& law, const Vec3& n, double overlap,
+                                     const Vec3& v_rel, double m_eff, double kn, double ks,
+                                     double dt, Vec3& shear) {
+  const ScalarContactResult r =
+      evaluate_linear_scalar(law, Scalar3{n[0], n[1], n[2]}, overlap, Scalar3{v_rel[0], v_rel[1], v_rel[2]},
+                             m_eff, kn, ks, dt, shear.data());
+  ContactResult out;
+  out.force = Vec3(r.force.x, r.force.y, r.force.z);
+  out.normal_force = r.normal_force;
+  out.slip_energy = r.slip_energy;
+  out.dashpot_energy = r.dashpot_energy;
+  out.sliding = r.sliding;
   return out;
 }
 

@@ -13,6 +13,40 @@ constexpr double infinite_radius = std::numeric_limits<double>::infinity();
 
 bool translation_fixed(std::uint8_t fix) { return (fix & fix_translation) == fix_translation; }
 
+/// Half kick of the components of sphere i that are not fixed.
+void kick_free_components(Particles& p, std::size_t i, double half) {
+  const std::uint8_t fix = p.fixity[i];
+  for (int k = 0; k < 3; ++k) {
+    if (!(fix & (1u << k))) p.v[i][k] += half * p.inv_mass[i] * p.f[i][k];
+    if (!(fix & (8u << k))) p.w[i][k] += half * p.inv_inertia[i] * p.t[i][k];
+  }
+}
+
+/// PFC local damping of sphere i: each force component is reduced by alpha |F| against the
+/// velocity, using the mid-step velocity (the damped force is then used by both half kicks).
+/// Adds the dissipated power to `dissipated`.
+void damp_sphere(Particles& p, std::size_t i, double alpha, double& dissipated) {
+  const std::uint8_t fix = p.fixity[i];
+  for (int k = 0; k < 3; ++k) {
+    // A fixed component is not integrated, so no damping force acts on it and nothing is
+    // dissipated (its prescribed velocity would otherwise be booked as damping work).
+    const double vk = (fix & (1u << k)) ? 0.0 : p.v[i][k];
+    const double fk = p.f[i][k];
+    if (vk != 0.0) {
+      const double fd = -alpha * std::abs(fk) * (vk > 0.0 ? 1.0 : -1.0);
+      p.f[i][k] = fk + fd;
+      dissipated -= fd * vk;
+    }
+    const double wk = (fix & (8u << k)) ? 0.0 : p.w[i][k];
+    const double tk = p.t[i][k];
+    if (wk != 0.0) {
+      const double td = -alpha * std::abs(tk) * (wk > 0.0 ? 1.0 : -1.0);
+      p.t[i][k] = tk + td;
+      dissipated -= td * wk;
+    }
+  }
+}
+
 ContactKey pair_key(ParticleId a, ParticleId b) {
   return a < b ? ContactKey{a, b, 0} : ContactKey{b, a, 0};
 }
@@ -173,9 +207,7 @@ void System::find_wall_candidates() {
 }
 
 bool System::rebuild_needed() const {
-  double max_d2 = 0.0;
-  for (std::size_t i = 0; i < particles.n_owned; ++i)
-    max_d2 = std::max(max_d2, (particles.x[i] - x_at_rebuild_[i]).squaredNorm());
+  const double max_d2 = max_drift2_;  // measured by the drift of this step
   double wall_move = 0.0;
   for (const auto& wall : walls) wall_move = std::max(wall_move, wall.moved_since_rebuild());
   const double d = std::sqrt(max_d2);
@@ -204,8 +236,7 @@ void System::advance() {
   compute_forces(settings.dt);
 
   t0 = PhaseTimers::Clock::now();
-  apply_local_damping();
-  second_half_kick();
+  damp_and_second_half_kick();
   ++step;
   time += settings.dt;
   timers.lap(Phase::integrate, t0);
@@ -214,12 +245,16 @@ void System::advance() {
 void System::compute_forces(double dt) {
   auto t0 = PhaseTimers::Clock::now();
   Particles& p = particles;
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  // One pass: owned spheres start from their weight, ghosts from zero.
+  const Vec3 g = settings.gravity;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    p.f[i] = p.mass[i] * g;
+    p.t[i].setZero();
+  }
+  for (std::size_t i = p.n_owned; i < p.size(); ++i) {
     p.f[i].setZero();
     p.t[i].setZero();
   }
-  for (std::size_t i = 0; i < p.n_owned; ++i) p.f[i] += p.mass[i] * settings.gravity;
   t0 = timers.lap(Phase::integrate, t0);
   compute_contacts(dt);
   t0 = timers.lap(Phase::contacts, t0);
@@ -231,50 +266,170 @@ void System::compute_forces(double dt) {
   timers.lap(Phase::halo, t0);
 }
 
+const LinearContactLaw* System::uniform_contact_law() {
+  const std::size_t nmat = laws.material_count();
+  if (materials_seen_at_ != rebuilds_ || material_present_.size() != nmat) {
+    material_present_.assign(nmat, 0);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      material_present_[static_cast<std::size_t>(particles.material[i])] = 1;
+    materials_seen_at_ = rebuilds_;
+  }
+  // Checked every call (a few comparisons): the law table may be edited between steps.
+  const LinearContactLaw* first = nullptr;
+  for (std::size_t a = 0; a < nmat; ++a) {
+    for (std::size_t b = 0; b < nmat && material_present_[a] != 0; ++b) {
+      if (material_present_[b] == 0) continue;
+      const LinearContactLaw* law = laws.contact(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
+      if (law == nullptr || law->deformability) return nullptr;
+      if (first == nullptr) first = law;
+      else if (!(*law == *first)) return nullptr;
+    }
+  }
+  return first;
+}
+
 void System::compute_contacts(double dt) {
+  // Most models use one law with fixed stiffnesses for every pair: hoisting it out of the pair
+  // loop saves the table look-up and the stiffness branches per contact.
+  if (const LinearContactLaw* uniform = uniform_contact_law()) {
+    // A local copy: the compiler can then keep its fields in registers across the force stores.
+    const LinearContactLaw law = *uniform;
+    const PairLaw pair_law{&law, law.kn, law.ks};
+    sphere_contacts(dt, [pair_law](std::size_t, std::size_t) { return pair_law; });
+    return;
+  }
+  const Particles& p = particles;
+  sphere_contacts(dt, [this, &p](std::size_t i, std::size_t j) {
+    const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
+    if (law == nullptr) return PairLaw{};
+    return PairLaw{law, law->normal_stiffness(p.radius[i], p.radius[j]), law->shear_stiffness(p.radius[i], p.radius[j])};
+  });
+}
+
+void System::refresh_history_flags() {
+  // After a rebuild the restored pairs carry history; mark them so a separation clears it.
+  const std::size_t npairs = neighbors_.pair_count();
+  if (history_flags_at_ == rebuilds_ && has_history_.size() == npairs) return;
+  has_history_.resize(npairs);
+  for (std::size_t k = 0; k < npairs; ++k)
+    has_history_[k] = (pair_fn_[k] != 0.0 || !pair_shear_[k].isZero(0.0)) ? 1 : 0;
+  if (touching_.size() < npairs) touching_.resize(npairs);
+  history_flags_at_ = rebuilds_;
+}
+
+std::uint32_t System::touching_partners(std::size_t i, std::uint32_t* touching) {
+  const double* x = particles.x.data()->data();
+  const double* radius = particles.radius.data();
+  const std::uint32_t* partner = neighbors_.partner.data();
+  const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+  const double ri = radius[i];
+  std::uint32_t count = 0;
+  for (std::uint32_t k = neighbors_.first[i]; k < neighbors_.first[i + 1]; ++k) {
+    const std::size_t j = partner[k];
+    const double dx = x[3 * j] - xi, dy = x[3 * j + 1] - yi, dz = x[3 * j + 2] - zi;
+    const double rsum = ri + radius[j];
+    const bool touches = dx * dx + dy * dy + dz * dz < rsum * rsum;
+    // Branch-free compaction: whether a listed pair touches is a coin flip for the predictor.
+    touching[count] = k;
+    count += touches ? 1u : 0u;
+    // A pair that came apart loses its history (rare, so a predictable branch).
+    if (has_history_[k] > static_cast<std::uint8_t>(touches)) [[unlikely]] {
+      pair_shear_[k].setZero();
+      pair_fn_[k] = 0.0;
+      has_history_[k] = 0;
+    }
+  }
+  return count;
+}
+
+template <class LawOf>
+void System::sphere_contacts(double dt, const LawOf& law_of) {
   Particles& p = particles;
   double slip = 0.0;
   double dash = 0.0;
-  const auto& first = neighbors_.first;
-  const auto& partner = neighbors_.partner;
+  // Raw double pointers, component by component (see Scalar3 for why not Eigen here). The
+  // stores to forces cannot then be assumed to move the arrays.
+  const std::uint32_t* partner = neighbors_.partner.data();
   const double* inv_m = contact_inv_mass_.data();
+  const double* x = p.x.data()->data();
+  const double* v = p.v.data()->data();
+  const double* w = p.w.data()->data();
+  const double* radius = p.radius.data();
+  double* f = p.f.data()->data();
+  double* t = p.t.data()->data();
+  double* shear = pair_shear_.data()->data();
+  double* fn = pair_fn_.data();
+  refresh_history_flags();
+  std::uint32_t* touching = touching_.data();
+  std::uint8_t* has_history = has_history_.data();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const Vec3 xi = p.x[i];
-    const double ri = p.radius[i];
-    const MaterialIndex mi = p.material[i];
+    // Two passes per sphere: find the touching partners, then evaluate only those, so the
+    // evaluation loop has no unpredictable branch and consecutive contacts can overlap.
+    const std::uint32_t count = touching_partners(i, touching);
+    if (count == 0) continue;
+    const Scalar3 xi{x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    const Scalar3 vi{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    const Scalar3 wi{w[3 * i], w[3 * i + 1], w[3 * i + 2]};
+    const double ri = radius[i];
     const double inv_mi = inv_m[i];
-    for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      const Vec3 d = p.x[j] - xi;
-      const double rsum = ri + p.radius[j];
-      const double r2 = d.squaredNorm();
-      if (r2 >= rsum * rsum) {
-        pair_shear_[k].setZero();
-        pair_fn_[k] = 0.0;
-        continue;
-      }
-      const LinearContactLaw* law = laws.contact(mi, p.material[j]);
-      if (law == nullptr) continue;
+    // Sphere i's force and torque are summed here and stored once, not once per pair.
+    Scalar3 fi{0.0, 0.0, 0.0};
+    Scalar3 ti{0.0, 0.0, 0.0};
+    for (std::uint32_t c = 0; c < count; ++c) {
+      const std::uint32_t k = touching[c];
+      const std::size_t j = partner[k];
+      const double dx = x[3 * j] - xi.x;
+      const double dy = x[3 * j + 1] - xi.y;
+      const double dz = x[3 * j + 2] - xi.z;
+      const double rj = radius[j];
+      const double rsum = ri + rj;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      double* sk = shear + 3 * k;
+      const PairLaw pl = law_of(i, j);
+      if (pl.law == nullptr) continue;
       const double r = std::sqrt(r2);
-      const Vec3 nrm = d * (1.0 / r);
+      const double inv_r = 1.0 / r;
+      const Scalar3 n{dx * inv_r, dy * inv_r, dz * inv_r};
       const double overlap = rsum - r;
       const double arm_i = ri - 0.5 * overlap;
-      const double arm_j = p.radius[j] - 0.5 * overlap;
-      // Velocity of j relative to i at the contact point.
-      const Vec3 v_rel = (p.v[j] - p.w[j].cross(arm_j * nrm)) - (p.v[i] + p.w[i].cross(arm_i * nrm));
-      const double kn = law->normal_stiffness(ri, p.radius[j]);
-      const double ks = law->shear_stiffness(ri, p.radius[j]);
-      const ContactResult res =
-          evaluate_linear(*law, nrm, overlap, v_rel, effective_mass(inv_mi + inv_m[j], i, j), kn, ks, dt, pair_shear_[k]);
-      pair_fn_[k] = res.normal_force;
-      p.f[j] += res.force;
-      p.f[i] -= res.force;
-      const Vec3 nxf = nrm.cross(res.force);
-      p.t[i] -= arm_i * nxf;
-      p.t[j] -= arm_j * nxf;
+      const double arm_j = rj - 0.5 * overlap;
+      // Velocity of j relative to i at the contact point: v_j - w_j x (arm_j n) - v_i - w_i x (arm_i n).
+      const double* wj = w + 3 * j;
+      const double* vj = v + 3 * j;
+      const Scalar3 v_rel{
+          vj[0] - arm_j * (wj[1] * n.z - wj[2] * n.y) - vi.x - arm_i * (wi.y * n.z - wi.z * n.y),
+          vj[1] - arm_j * (wj[2] * n.x - wj[0] * n.z) - vi.y - arm_i * (wi.z * n.x - wi.x * n.z),
+          vj[2] - arm_j * (wj[0] * n.y - wj[1] * n.x) - vi.z - arm_i * (wi.x * n.y - wi.y * n.x)};
+      const ScalarContactResult res = evaluate_linear_scalar(
+          *pl.law, n, overlap, v_rel, effective_mass(inv_mi + inv_m[j], i, j), pl.kn, pl.ks, dt, sk);
+      fn[k] = res.normal_force;
+      has_history[k] = 1;
+      const Scalar3& fc = res.force;
+      double* fj = f + 3 * j;
+      fj[0] += fc.x;
+      fj[1] += fc.y;
+      fj[2] += fc.z;
+      fi.x -= fc.x;
+      fi.y -= fc.y;
+      fi.z -= fc.z;
+      // Torques: -arm (n x F) on both spheres.
+      const Scalar3 nxf{n.y * fc.z - n.z * fc.y, n.z * fc.x - n.x * fc.z, n.x * fc.y - n.y * fc.x};
+      ti.x -= arm_i * nxf.x;
+      ti.y -= arm_i * nxf.y;
+      ti.z -= arm_i * nxf.z;
+      double* tj = t + 3 * j;
+      tj[0] -= arm_j * nxf.x;
+      tj[1] -= arm_j * nxf.y;
+      tj[2] -= arm_j * nxf.z;
       slip += res.slip_energy;
       dash += res.dashpot_energy;
     }
+    f[3 * i] += fi.x;
+    f[3 * i + 1] += fi.y;
+    f[3 * i + 2] += fi.z;
+    t[3 * i] += ti.x;
+    t[3 * i + 1] += ti.y;
+    t[3 * i + 2] += ti.z;
   }
   energy.slip += slip;
   energy.dashpot += dash;
@@ -394,80 +549,48 @@ void System::first_half_kick_and_drift() {
   Particles& p = particles;
   const double half = 0.5 * settings.dt;
   const double dt = settings.dt;
+  // The displacement since the last rebuild is measured here, while x is in registers.
+  const bool tracked = x_at_rebuild_.size() == p.n_owned;
+  double max_d2 = tracked ? 0.0 : std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     const std::uint8_t fix = p.fixity[i];
-    if (fix == 0) {
+    if (fix == 0) [[likely]] {
       p.v[i] += (half * p.inv_mass[i]) * p.f[i];
       p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
     } else {
-      for (int k = 0; k < 3; ++k) {
-        if (!(fix & (1u << k))) p.v[i][k] += half * p.inv_mass[i] * p.f[i][k];
-        if (!(fix & (8u << k))) p.w[i][k] += half * p.inv_inertia[i] * p.t[i][k];
-      }
+      kick_free_components(p, i, half);
     }
     p.x[i] += dt * p.v[i];
+    if (tracked) max_d2 = std::max(max_d2, (p.x[i] - x_at_rebuild_[i]).squaredNorm());
   }
+  max_drift2_ = max_d2;
 }
 
-void System::second_half_kick() {
+void System::damp_and_second_half_kick() {
   Particles& p = particles;
   const double half = 0.5 * settings.dt;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const std::uint8_t fix = p.fixity[i];
-    if (fix == 0) {
-      p.v[i] += (half * p.inv_mass[i]) * p.f[i];
-      p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
-    } else {
-      for (int k = 0; k < 3; ++k) {
-        if (!(fix & (1u << k))) p.v[i][k] += half * p.inv_mass[i] * p.f[i][k];
-        if (!(fix & (8u << k))) p.w[i][k] += half * p.inv_inertia[i] * p.t[i][k];
-      }
-    }
-  }
-}
-
-void System::apply_local_damping() {
-  // The unbalanced force (before damping) feeds the solve ratio.
-  {
-    const Particles& q = particles;
-    double sum = 0.0;
-    std::int64_t count = 0;
-    for (std::size_t i = 0; i < q.n_owned; ++i) {
-      if (translation_fixed(q.fixity[i])) continue;
-      sum += q.f[i].norm();
-      ++count;
-    }
-    unbalanced_sum_ = sum;
-    unbalanced_count_ = count;
-  }
   const double alpha = settings.local_damping;
-  if (alpha <= 0.0) return;
-  // PFC local damping: each force component is reduced by alpha |F| against the velocity, using
-  // the mid-step velocity (the damped force is then used by both half kicks).
-  Particles& p = particles;
+  double unbalanced = 0.0;
+  std::int64_t free_count = 0;
   double dissipated = 0.0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     const std::uint8_t fix = p.fixity[i];
-    for (int k = 0; k < 3; ++k) {
-      // A fixed component is not integrated, so no damping force acts on it and nothing is
-      // dissipated (its prescribed velocity would otherwise be booked as damping work).
-      const double vk = (fix & (1u << k)) ? 0.0 : p.v[i][k];
-      const double fk = p.f[i][k];
-      if (vk != 0.0) {
-        const double fd = -alpha * std::abs(fk) * (vk > 0.0 ? 1.0 : -1.0);
-        p.f[i][k] = fk + fd;
-        dissipated -= fd * vk;
-      }
-      const double wk = (fix & (8u << k)) ? 0.0 : p.w[i][k];
-      const double tk = p.t[i][k];
-      if (wk != 0.0) {
-        const double td = -alpha * std::abs(tk) * (wk > 0.0 ? 1.0 : -1.0);
-        p.t[i][k] = tk + td;
-        dissipated -= td * wk;
-      }
+    // The unbalanced force (before damping) feeds the solve ratio.
+    if (!translation_fixed(fix)) {
+      unbalanced += p.f[i].norm();
+      ++free_count;
+    }
+    if (alpha > 0.0) damp_sphere(p, i, alpha, dissipated);
+    if (fix == 0) [[likely]] {
+      p.v[i] += (half * p.inv_mass[i]) * p.f[i];
+      p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
+    } else {
+      kick_free_components(p, i, half);
     }
   }
-  energy.local_damping += dissipated * settings.dt;
+  unbalanced_sum_ = unbalanced;
+  unbalanced_count_ = free_count;
+  if (alpha > 0.0) energy.local_damping += dissipated * settings.dt;
 }
 
 }  // namespace ballast

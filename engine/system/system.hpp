@@ -144,6 +144,12 @@ class System {
     Vec3 shear = Vec3::Zero();
   };
   static constexpr int wall_slots = 4;
+  /// The contact law of one sphere pair with its stiffnesses (law nullptr: no interaction).
+  struct PairLaw {
+    const LinearContactLaw* law = nullptr;
+    double kn = 0.0;
+    double ks = 0.0;
+  };
   /// A sphere near a wall, with a few history slots keyed by wall feature.
   struct WallCandidate {
     std::uint32_t sphere = 0;
@@ -157,11 +163,21 @@ class System {
   /// springs, bonds) advance their history: settings.dt in advance(), 0 in initialize().
   void compute_forces(double dt);
   void compute_contacts(double dt);
+  /// The sphere-sphere pair loop; `law_of(i, j)` gives the PairLaw of a touching pair.
+  template <class LawOf>
+  void sphere_contacts(double dt, const LawOf& law_of);
+  /// The one non-deformable law every pair of local materials uses, or nullptr if they differ.
+  [[nodiscard]] const LinearContactLaw* uniform_contact_law();
+  /// Sizes the pair scratch and marks the pairs that carry history (once per rebuild).
+  void refresh_history_flags();
+  /// Writes the list positions k of sphere i's touching pairs into `touching` and returns how
+  /// many; clears the history of listed pairs that came apart.
+  std::uint32_t touching_partners(std::size_t i, std::uint32_t* touching);
   void compute_bonds(double dt);
   void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
-  void second_half_kick();
-  void apply_local_damping();
+  /// Sums the unbalanced force, applies local damping and the second half kick in one pass.
+  void damp_and_second_half_kick();
   void restore_history();
   void find_wall_candidates();
   void map_ids();
@@ -189,6 +205,14 @@ class System {
   bool initialized_ = false;
   bool prepared_ = false;
   std::vector<double> wall_reduce_;
+  /// Largest squared displacement of an owned sphere since the last rebuild, tracked by the
+  /// drift so that rebuild_needed() does not sweep the positions again.
+  double max_drift2_ = 0.0;
+  std::vector<std::uint32_t> touching_;     ///< scratch of touching_partners()
+  std::vector<std::uint8_t> has_history_;   ///< per pair: shear or normal force may be nonzero
+  std::int64_t history_flags_at_ = -1;      ///< rebuild count has_history_ is for
+  std::vector<std::uint8_t> material_present_;  ///< per material: used by a local sphere
+  std::int64_t materials_seen_at_ = -1;         ///< rebuild count material_present_ is for
   double unbalanced_sum_ = 0.0;      ///< sum of |net force| over free owned spheres, last step
   std::int64_t unbalanced_count_ = 0;
   void sphere_stiffness(std::vector<double>& k_tran, std::vector<double>& k_rot) const;
