@@ -59,7 +59,7 @@ double System::effective_mass(double inv_sum, std::size_t i, std::size_t j) cons
   return 1.0 / (particles.inv_mass[i] + particles.inv_mass[j]);
 }
 
-System::System() : halo_(&serial_halo_) {}
+System::System() : halo_(&serial_halo_), batch_(std::make_unique<ContactBatch>()) {}
 
 double System::ghost_cutoff() const {
   double rmax = 0.0;
@@ -292,10 +292,7 @@ void System::compute_contacts(double dt) {
   // Most models use one law with fixed stiffnesses for every pair: hoisting it out of the pair
   // loop saves the table look-up and the stiffness branches per contact.
   if (const LinearContactLaw* uniform = uniform_contact_law()) {
-    // A local copy: the compiler can then keep its fields in registers across the force stores.
-    const LinearContactLaw law = *uniform;
-    const PairLaw pair_law{&law, law.kn, law.ks};
-    sphere_contacts(dt, [pair_law](std::size_t, std::size_t) { return pair_law; });
+    batched_contacts(dt, *uniform);
     return;
   }
   const Particles& p = particles;
@@ -340,6 +337,81 @@ std::uint32_t System::touching_partners(std::size_t i, std::uint32_t* touching) 
     }
   }
   return count;
+}
+
+void System::batched_contacts(double dt, const LinearContactLaw& law) {
+  refresh_history_flags();
+  ContactBatch& b = *batch_;
+  const Particles& p = particles;
+  const std::uint32_t* partner = neighbors_.partner.data();
+  const double* inv_m = contact_inv_mass_.data();
+  std::uint32_t* touching = touching_.data();
+  double slip = 0.0;
+  double dash = 0.0;
+  b.count = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const std::uint32_t count = touching_partners(i, touching);
+    for (std::uint32_t c = 0; c < count; ++c) {
+      const std::uint32_t k = touching[c];
+      const std::uint32_t j = partner[k];
+      const std::size_t e = b.count++;
+      b.i[e] = static_cast<std::uint32_t>(i);
+      b.j[e] = j;
+      b.k[e] = k;
+      const Vec3 d = p.x[j] - p.x[i];
+      b.dx[e] = d[0];
+      b.dy[e] = d[1];
+      b.dz[e] = d[2];
+      b.ri[e] = p.radius[i];
+      b.rj[e] = p.radius[j];
+      b.vix[e] = p.v[i][0];
+      b.viy[e] = p.v[i][1];
+      b.viz[e] = p.v[i][2];
+      b.vjx[e] = p.v[j][0];
+      b.vjy[e] = p.v[j][1];
+      b.vjz[e] = p.v[j][2];
+      b.wix[e] = p.w[i][0];
+      b.wiy[e] = p.w[i][1];
+      b.wiz[e] = p.w[i][2];
+      b.wjx[e] = p.w[j][0];
+      b.wjy[e] = p.w[j][1];
+      b.wjz[e] = p.w[j][2];
+      const double inv_sum = inv_m[i] + inv_m[j];
+      // Both partners fixed in translation: the physical pair (as effective_mass()).
+      b.inv_mass_sum[e] = inv_sum > 0.0 ? inv_sum : p.inv_mass[i] + p.inv_mass[j];
+      b.sx[e] = pair_shear_[k][0];
+      b.sy[e] = pair_shear_[k][1];
+      b.sz[e] = pair_shear_[k][2];
+      if (b.count == ContactBatch::capacity) flush_batch(dt, law, slip, dash);
+    }
+  }
+  if (b.count > 0) flush_batch(dt, law, slip, dash);
+  energy.slip += slip;
+  energy.dashpot += dash;
+}
+
+void System::flush_batch(double dt, const LinearContactLaw& law, double& slip, double& dash) {
+  ContactBatch& b = *batch_;
+  b.pad();
+  evaluate_linear_batch(law, dt, b);
+  Particles& p = particles;
+  for (std::size_t c = 0; c < b.count; ++c) {
+    const std::uint32_t i = b.i[c];
+    const std::uint32_t j = b.j[c];
+    const std::uint32_t k = b.k[c];
+    pair_shear_[k] = Vec3(b.sx[c], b.sy[c], b.sz[c]);
+    pair_fn_[k] = b.fn[c];
+    has_history_[k] = 1;
+    const Vec3 force(b.fx[c], b.fy[c], b.fz[c]);
+    const Vec3 nxf(b.nfx[c], b.nfy[c], b.nfz[c]);
+    p.f[j] += force;
+    p.f[i] -= force;
+    p.t[i] -= b.arm_i[c] * nxf;
+    p.t[j] -= b.arm_j[c] * nxf;
+    slip += b.slip[c];
+    dash += b.dash[c];
+  }
+  b.count = 0;
 }
 
 template <class LawOf>

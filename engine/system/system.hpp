@@ -9,6 +9,7 @@
 #include "engine/core/id_map.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
+#include "engine/system/contact_batch.hpp"
 #include "engine/system/serial_halo.hpp"
 #include "engine/system/timers.hpp"
 #include "engine/walls/wall.hpp"
@@ -168,6 +169,11 @@ class System {
   void sphere_contacts(double dt, const LawOf& law_of);
   /// The one non-deformable law every pair of local materials uses, or nullptr if they differ.
   [[nodiscard]] const LinearContactLaw* uniform_contact_law();
+  /// The pair loop for one uniform law: touching pairs are gathered into batches evaluated in
+  /// SIMD lanes (see contact_batch.hpp).
+  void batched_contacts(double dt, const LinearContactLaw& law);
+  /// Evaluates the gathered batch and adds its forces, in batch order; empties the batch.
+  void flush_batch(double dt, const LinearContactLaw& law, double& slip, double& dash);
   /// Sizes the pair scratch and marks the pairs that carry history (once per rebuild).
   void refresh_history_flags();
   /// Writes the list positions k of sphere i's touching pairs into `touching` and returns how
@@ -208,6 +214,7 @@ class System {
   /// Largest squared displacement of an owned sphere since the last rebuild, tracked by the
   /// drift so that rebuild_needed() does not sweep the positions again.
   double max_drift2_ = 0.0;
+  std::unique_ptr<ContactBatch> batch_;      ///< gathered touching pairs (allocated once)
   std::vector<std::uint32_t> touching_;     ///< scratch of touching_partners()
   std::vector<std::uint8_t> has_history_;   ///< per pair: shear or normal force may be nonzero
   std::int64_t history_flags_at_ = -1;      ///< rebuild count has_history_ is for
