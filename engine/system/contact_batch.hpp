@@ -19,7 +19,10 @@ namespace ballast {
 /// Touching pairs in structure-of-arrays form: inputs, then the results written by
 /// evaluate_linear_batch(). Entries [count, capacity) are padding (kept harmless).
 struct ContactBatch {
-  static constexpr std::size_t capacity = 64;
+  static constexpr std::size_t capacity = 128;
+  /// List entries of one sphere scanned at a time; the batch is flushed first when fewer than
+  /// this many slots are free, so a scan can write every entry before compaction.
+  static constexpr std::uint32_t chunk = 64;
   std::size_t count = 0;
   std::uint32_t i[capacity];  ///< owned sphere
   std::uint32_t j[capacity];  ///< partner

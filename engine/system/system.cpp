@@ -343,51 +343,83 @@ void System::batched_contacts(double dt, const LinearContactLaw& law) {
   refresh_history_flags();
   ContactBatch& b = *batch_;
   const Particles& p = particles;
-  const std::uint32_t* partner = neighbors_.partner.data();
-  const double* inv_m = contact_inv_mass_.data();
-  std::uint32_t* touching = touching_.data();
+  const std::uint32_t* first = neighbors_.first.data();
   double slip = 0.0;
   double dash = 0.0;
   b.count = 0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const std::uint32_t count = touching_partners(i, touching);
-    for (std::uint32_t c = 0; c < count; ++c) {
-      const std::uint32_t k = touching[c];
-      const std::uint32_t j = partner[k];
-      const std::size_t e = b.count++;
-      b.i[e] = static_cast<std::uint32_t>(i);
-      b.j[e] = j;
-      b.k[e] = k;
-      const Vec3 d = p.x[j] - p.x[i];
-      b.dx[e] = d[0];
-      b.dy[e] = d[1];
-      b.dz[e] = d[2];
-      b.ri[e] = p.radius[i];
-      b.rj[e] = p.radius[j];
-      b.vix[e] = p.v[i][0];
-      b.viy[e] = p.v[i][1];
-      b.viz[e] = p.v[i][2];
-      b.vjx[e] = p.v[j][0];
-      b.vjy[e] = p.v[j][1];
-      b.vjz[e] = p.v[j][2];
-      b.wix[e] = p.w[i][0];
-      b.wiy[e] = p.w[i][1];
-      b.wiz[e] = p.w[i][2];
-      b.wjx[e] = p.w[j][0];
-      b.wjy[e] = p.w[j][1];
-      b.wjz[e] = p.w[j][2];
-      const double inv_sum = inv_m[i] + inv_m[j];
-      // Both partners fixed in translation: the physical pair (as effective_mass()).
-      b.inv_mass_sum[e] = inv_sum > 0.0 ? inv_sum : p.inv_mass[i] + p.inv_mass[j];
-      b.sx[e] = pair_shear_[k][0];
-      b.sy[e] = pair_shear_[k][1];
-      b.sz[e] = pair_shear_[k][2];
-      if (b.count == ContactBatch::capacity) flush_batch(dt, law, slip, dash);
+    for (std::uint32_t k0 = first[i]; k0 < first[i + 1]; k0 += ContactBatch::chunk) {
+      const std::uint32_t k1 = std::min(first[i + 1], k0 + ContactBatch::chunk);
+      if (b.count + (k1 - k0) > ContactBatch::capacity) flush_batch(dt, law, slip, dash);
+      const std::size_t start = b.count;
+      gather_touching(i, k0, k1, b);
+      gather_state(i, start, b);
     }
   }
   if (b.count > 0) flush_batch(dt, law, slip, dash);
   energy.slip += slip;
   energy.dashpot += dash;
+}
+
+void System::gather_touching(std::size_t i, std::uint32_t k0, std::uint32_t k1, ContactBatch& b) {
+  const double* x = particles.x.data()->data();
+  const double* radius = particles.radius.data();
+  const std::uint32_t* partner = neighbors_.partner.data();
+  const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+  const double ri = radius[i];
+  std::size_t e = b.count;
+  for (std::uint32_t k = k0; k < k1; ++k) {
+    const std::uint32_t j = partner[k];
+    const double dx = x[3 * j] - xi, dy = x[3 * j + 1] - yi, dz = x[3 * j + 2] - zi;
+    const double rj = radius[j];
+    const double rsum = ri + rj;
+    const bool touches = dx * dx + dy * dy + dz * dz < rsum * rsum;
+    // Branch-free compaction: every pair is written to slot e, which only advances when the
+    // pair touches (whether a listed pair touches is a coin flip for the predictor).
+    b.k[e] = k;
+    b.j[e] = j;
+    b.dx[e] = dx;
+    b.dy[e] = dy;
+    b.dz[e] = dz;
+    b.rj[e] = rj;
+    e += touches ? 1 : 0;
+    // A pair that came apart loses its history (rare, so a predictable branch).
+    if (has_history_[k] > static_cast<std::uint8_t>(touches)) [[unlikely]] {
+      pair_shear_[k].setZero();
+      pair_fn_[k] = 0.0;
+      has_history_[k] = 0;
+    }
+  }
+  b.count = e;
+}
+
+void System::gather_state(std::size_t i, std::size_t start, ContactBatch& b) const {
+  const Particles& p = particles;
+  const double* inv_m = contact_inv_mass_.data();
+  for (std::size_t e = start; e < b.count; ++e) {
+    const std::uint32_t j = b.j[e];
+    const std::uint32_t k = b.k[e];
+    b.i[e] = static_cast<std::uint32_t>(i);
+    b.ri[e] = p.radius[i];
+    b.vix[e] = p.v[i][0];
+    b.viy[e] = p.v[i][1];
+    b.viz[e] = p.v[i][2];
+    b.vjx[e] = p.v[j][0];
+    b.vjy[e] = p.v[j][1];
+    b.vjz[e] = p.v[j][2];
+    b.wix[e] = p.w[i][0];
+    b.wiy[e] = p.w[i][1];
+    b.wiz[e] = p.w[i][2];
+    b.wjx[e] = p.w[j][0];
+    b.wjy[e] = p.w[j][1];
+    b.wjz[e] = p.w[j][2];
+    const double inv_sum = inv_m[i] + inv_m[j];
+    // Both partners fixed in translation: the physical pair (as effective_mass()).
+    b.inv_mass_sum[e] = inv_sum > 0.0 ? inv_sum : p.inv_mass[i] + p.inv_mass[j];
+    b.sx[e] = pair_shear_[k][0];
+    b.sy[e] = pair_shear_[k][1];
+    b.sz[e] = pair_shear_[k][2];
+  }
 }
 
 void System::flush_batch(double dt, const LinearContactLaw& law, double& slip, double& dash) {
