@@ -245,12 +245,16 @@ void System::advance() {
 void System::compute_forces(double dt) {
   auto t0 = PhaseTimers::Clock::now();
   Particles& p = particles;
-  // One pass: owned spheres start from their weight, ghosts from zero.
-  const Vec3 g = settings.gravity;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    p.f[i] = p.mass[i] * g;
-    p.t[i].setZero();
+  // Owned spheres start from their weight, ghosts from zero. The drift already reset the owned
+  // spheres unless the set of spheres changed since (a rebuild) or there was no drift.
+  if (forces_reset_at_ != rebuilds_) {
+    const Vec3 g = settings.gravity;
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      p.f[i] = p.mass[i] * g;
+      p.t[i].setZero();
+    }
   }
+  forces_reset_at_ = -1;
   for (std::size_t i = p.n_owned; i < p.size(); ++i) {
     p.f[i].setZero();
     p.t[i].setZero();
@@ -654,6 +658,7 @@ void System::first_half_kick_and_drift() {
   const double half = 0.5 * settings.dt;
   const double dt = settings.dt;
   // The displacement since the last rebuild is measured here, while x is in registers.
+  const Vec3 g = settings.gravity;
   const bool tracked = x_at_rebuild_.size() == p.n_owned;
   double max_d2 = tracked ? 0.0 : std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
@@ -666,8 +671,13 @@ void System::first_half_kick_and_drift() {
     }
     p.x[i] += dt * p.v[i];
     if (tracked) max_d2 = std::max(max_d2, (p.x[i] - x_at_rebuild_[i]).squaredNorm());
+    // The force of this step starts from the weight; set here, while the lines are in cache,
+    // instead of in another pass in compute_forces().
+    p.f[i] = p.mass[i] * g;
+    p.t[i].setZero();
   }
   max_drift2_ = max_d2;
+  forces_reset_at_ = rebuilds_;
 }
 
 void System::damp_and_second_half_kick() {

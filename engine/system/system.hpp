@@ -219,6 +219,8 @@ class System {
   /// Largest squared displacement of an owned sphere since the last rebuild, tracked by the
   /// drift so that rebuild_needed() does not sweep the positions again.
   double max_drift2_ = 0.0;
+  /// Rebuild count at which the drift reset the owned forces to the weight (-1: not reset).
+  std::int64_t forces_reset_at_ = -1;
   std::unique_ptr<ContactBatch> batch_;      ///< gathered touching pairs (allocated once)
   std::vector<std::uint32_t> touching_;     ///< scratch of touching_partners()
   std::vector<std::uint8_t> has_history_;   ///< per pair: shear or normal force may be nonzero
