@@ -47,6 +47,10 @@ void damp_sphere(Particles& p, std::size_t i, double alpha, double& dissipated) 
   }
 }
 
+// The pair loops read std::vector<Vec3> as one flat array of doubles (component c of entry i
+// at 3 i + c): Eigen's fixed 3-vector is three unpadded doubles.
+static_assert(sizeof(Vec3) == 3 * sizeof(double) && alignof(Vec3) == alignof(double));
+
 ContactKey pair_key(ParticleId a, ParticleId b) {
   return a < b ? ContactKey{a, b, 0} : ContactKey{b, a, 0};
 }
