@@ -386,10 +386,6 @@ void System::gather_touching(std::size_t i, std::uint32_t k0, std::uint32_t k1, 
     // pair touches (whether a listed pair touches is a coin flip for the predictor).
     b.k[e] = k;
     b.j[e] = j;
-    b.dx[e] = dx;
-    b.dy[e] = dy;
-    b.dz[e] = dz;
-    b.rj[e] = rj;
     e += touches ? 1 : 0;
     // A pair that came apart loses its history (rare, so a predictable branch).
     if (has_history_[k] > static_cast<std::uint8_t>(touches)) [[unlikely]] {
@@ -408,6 +404,10 @@ void System::gather_state(std::size_t i, std::size_t start, ContactBatch& b) con
     const std::uint32_t j = b.j[e];
     const std::uint32_t k = b.k[e];
     b.i[e] = static_cast<std::uint32_t>(i);
+    b.dx[e] = p.x[j][0] - p.x[i][0];
+    b.dy[e] = p.x[j][1] - p.x[i][1];
+    b.dz[e] = p.x[j][2] - p.x[i][2];
+    b.rj[e] = p.radius[j];
     b.ri[e] = p.radius[i];
     b.vix[e] = p.v[i][0];
     b.viy[e] = p.v[i][1];

@@ -172,10 +172,11 @@ class System {
   /// The pair loop for one uniform law: touching pairs are gathered into batches evaluated in
   /// SIMD lanes (see contact_batch.hpp).
   void batched_contacts(double dt, const LinearContactLaw& law);
-  /// Appends the touching pairs among list entries [k0, k1) of sphere i to `b` (offsets, radii,
-  /// indices); clears the history of the pairs that came apart.
+  /// Appends the touching pairs among list entries [k0, k1) of sphere i to `b` (partner and
+  /// list index); clears the history of the pairs that came apart.
   void gather_touching(std::size_t i, std::uint32_t k0, std::uint32_t k1, ContactBatch& b);
-  /// Fills the velocities, masses and shear of batch entries [start, b.count) of sphere i.
+  /// Fills offsets, radii, velocities, masses and shear of batch entries [start, b.count) of
+  /// sphere i.
   void gather_state(std::size_t i, std::size_t start, ContactBatch& b) const;
   /// Evaluates the gathered batch and adds its forces, in batch order; empties the batch.
   void flush_batch(double dt, const LinearContactLaw& law, double& slip, double& dash);
