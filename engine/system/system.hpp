@@ -9,6 +9,7 @@
 #include "engine/core/id_map.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
+#include "engine/system/contact_batch.hpp"
 #include "engine/system/serial_halo.hpp"
 #include "engine/system/timers.hpp"
 #include "engine/walls/wall.hpp"
@@ -74,7 +75,7 @@ struct StepSettings {
   Vec3 gravity = Vec3::Zero();  ///< m/s^2
   double local_damping = 0.0;   ///< alpha
   double skin = 0.0;            ///< m
-  double sort_every = 20;       ///< reorder spheres by cell every this many rebuilds (0 = never)
+  double sort_every = 1;       ///< reorder spheres by cell every this many rebuilds (0 = never)
 };
 
 /// The running model. Call initialize() after filling particles, laws, bonds and walls.
@@ -144,6 +145,12 @@ class System {
     Vec3 shear = Vec3::Zero();
   };
   static constexpr int wall_slots = 4;
+  /// The contact law of one sphere pair with its stiffnesses (law nullptr: no interaction).
+  struct PairLaw {
+    const LinearContactLaw* law = nullptr;
+    double kn = 0.0;
+    double ks = 0.0;
+  };
   /// A sphere near a wall, with a few history slots keyed by wall feature.
   struct WallCandidate {
     std::uint32_t sphere = 0;
@@ -157,11 +164,32 @@ class System {
   /// springs, bonds) advance their history: settings.dt in advance(), 0 in initialize().
   void compute_forces(double dt);
   void compute_contacts(double dt);
+  /// The sphere-sphere pair loop; `law_of(i, j)` gives the PairLaw of a touching pair.
+  template <class LawOf>
+  void sphere_contacts(double dt, const LawOf& law_of);
+  /// The one non-deformable law every pair of local materials uses, or nullptr if they differ.
+  [[nodiscard]] const LinearContactLaw* uniform_contact_law();
+  /// The pair loop for one uniform law: touching pairs are gathered into batches evaluated in
+  /// SIMD lanes (see contact_batch.hpp).
+  void batched_contacts(double dt, const LinearContactLaw& law);
+  /// Appends the touching pairs among list entries [k0, k1) of sphere i to `b` (partner and
+  /// list index); clears the history of the pairs that came apart.
+  void gather_touching(std::size_t i, std::uint32_t k0, std::uint32_t k1, ContactBatch& b);
+  /// Fills offsets, radii, velocities, masses and shear of batch entries [start, b.count) of
+  /// sphere i.
+  void gather_state(std::size_t i, std::size_t start, ContactBatch& b) const;
+  /// Evaluates the gathered batch and adds its forces, in batch order; empties the batch.
+  void flush_batch(double dt, const LinearContactLaw& law, double& slip, double& dash);
+  /// Sizes the pair scratch and marks the pairs that carry history (once per rebuild).
+  void refresh_history_flags();
+  /// Writes the list positions k of sphere i's touching pairs into `touching` and returns how
+  /// many; clears the history of listed pairs that came apart.
+  std::uint32_t touching_partners(std::size_t i, std::uint32_t* touching);
   void compute_bonds(double dt);
   void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
-  void second_half_kick();
-  void apply_local_damping();
+  /// Sums the unbalanced force, applies local damping and the second half kick in one pass.
+  void damp_and_second_half_kick();
   void restore_history();
   void measure_work();
   void find_wall_candidates();
@@ -192,6 +220,17 @@ class System {
   bool initialized_ = false;
   bool prepared_ = false;
   std::vector<double> wall_reduce_;
+  /// Largest squared displacement of an owned sphere since the last rebuild, tracked by the
+  /// drift so that rebuild_needed() does not sweep the positions again.
+  double max_drift2_ = 0.0;
+  /// Rebuild count at which the drift reset the owned forces to the weight (-1: not reset).
+  std::int64_t forces_reset_at_ = -1;
+  std::unique_ptr<ContactBatch> batch_;      ///< gathered touching pairs (allocated once)
+  std::vector<std::uint32_t> touching_;     ///< scratch of touching_partners()
+  std::vector<std::uint8_t> has_history_;   ///< per pair: shear or normal force may be nonzero
+  std::int64_t history_flags_at_ = -1;      ///< rebuild count has_history_ is for
+  std::vector<std::uint8_t> material_present_;  ///< per material: used by a local sphere
+  std::int64_t materials_seen_at_ = -1;         ///< rebuild count material_present_ is for
   double unbalanced_sum_ = 0.0;      ///< sum of |net force| over free owned spheres, last step
   std::int64_t unbalanced_count_ = 0;
   void sphere_stiffness(std::vector<double>& k_tran, std::vector<double>& k_rot) const;
