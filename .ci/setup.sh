@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 mode="${1:-build}"
 build_dir="${BALLAST_BUILD_DIR:-build}"
 packages=(g++ make cmake pkg-config libeigen3-dev libyaml-cpp-dev libopenmpi-dev openmpi-bin
-          libhdf5-openmpi-dev libmetis-dev libgtest-dev googletest python3)
+          libhdf5-openmpi-dev libmetis-dev libgtest-dev googletest python3
+          python3-h5py python3-numpy python3-matplotlib)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,9 +1,18 @@
-# io: scenario files (YAML), CSV outputs, LAMMPS data files; later HDF5 snapshots.
+# io: scenario files (YAML), CSV outputs, LAMMPS data files, per-rank HDF5 snapshots and merge.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(io ${IO_SOURCES})
 add_library(ballast::io ALIAS io)
 target_include_directories(io PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ballast>)
-target_link_libraries(io PUBLIC engine PRIVATE yaml-cpp ballast_warnings ballast_optimize)
+target_link_libraries(io PUBLIC engine PRIVATE yaml-cpp HDF5::HDF5 MPI::MPI_CXX ballast_warnings ballast_optimize)
+# Provenance written into every snapshot: the engine version and the revision configured from.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE ballast_git_revision OUTPUT_STRIP_TRAILING_WHITESPACE
+                RESULT_VARIABLE ballast_git_result ERROR_QUIET)
+if(NOT ballast_git_result EQUAL 0 OR ballast_git_revision STREQUAL "")
+  set(ballast_git_revision "unknown")
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/snapshot.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BALLAST_VERSION=\"${PROJECT_VERSION}\";BALLAST_GIT_REVISION=\"${ballast_git_revision}\"")
 set_target_properties(io PROPERTIES OUTPUT_NAME ballast_io POSITION_INDEPENDENT_CODE ON)

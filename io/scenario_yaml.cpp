@@ -558,12 +558,13 @@ void read_decomposition(const MapReader& top, spec::Scenario& s) {
 void read_output(const MapReader& top, spec::Scenario& s) {
   if (!top.has("output")) return;
   const MapReader m(top.ctx(), top.at("output"), top.path("output"));
-  m.allow({"directory", "timeseries_every", "breaks", "progress_seconds"}, "the output");
+  m.allow({"directory", "timeseries_every", "breaks", "progress_seconds", "snapshot_every"}, "the output");
   s.output.directory = m.string_or("directory", s.output.directory);
   s.output.timeseries_every = m.integer_or("timeseries_every", 1, s.output.timeseries_every);
   s.output.breaks = m.boolean_or("breaks", s.output.breaks);
   s.output.progress_seconds =
       m.number_or("progress_seconds", Range::non_negative, "s", s.output.progress_seconds);
+  s.output.snapshot_every = m.integer_or("snapshot_every", 0, s.output.snapshot_every);
 }
 
 // Calls `read(element_reader)` for each mapping in the optional list at `key`.

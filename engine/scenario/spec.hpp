@@ -239,6 +239,7 @@ struct Output {
   std::int64_t timeseries_every = 1000;  ///< steps between time-series rows
   bool breaks = true;                    ///< write the bond-break event log
   double progress_seconds = 10.0;        ///< wall-clock seconds between progress lines
+  std::int64_t snapshot_every = 0;       ///< steps between per-rank HDF5 snapshots (0 = none)
 };
 
 /// How the domain is split among MPI ranks (ignored on one rank).

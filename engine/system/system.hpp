@@ -136,6 +136,8 @@ class System {
   [[nodiscard]] const Vec3& pair_shear(std::size_t k) const { return pair_shear_[k]; }
   /// Saves live contact history into `history` by key (used by snapshots and migration).
   void save_contact_history(ContactHistory& history) const;
+  /// Saves live wall-contact history (key: sphere ID, wall index, feature) into `history`.
+  void save_wall_contact_history(ContactHistory& history) const;  // system_state.cpp
 
  private:
   struct WallSlot {

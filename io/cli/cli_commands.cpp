@@ -8,6 +8,7 @@
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
+#include "io/snapshot.hpp"
 
 #include <algorithm>
 #include <csignal>
@@ -111,7 +112,11 @@ int run_run(const std::vector<std::string>& args) {
   runner.watch_stop_flag(&stop_signal);
   runner.prepare();
   io::RunOutput output(sc, dir, o.quiet);
-  runner.run(output);
+  io::SnapshotWriter snapshots(sc, dir, o.overwrite, o.quiet);
+  io::ObserverFanOut observers;
+  observers.add(output);
+  observers.add(snapshots);
+  runner.run(observers);
   // Communication per rank (collective), for the weak-scaling check and the summary.
   const auto& hs = halo.stats();
   const double steps = std::max<double>(1.0, static_cast<double>(system.step));

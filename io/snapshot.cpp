@@ -1,0 +1,239 @@
+#include "io/snapshot.hpp"
+
+#include "io/hdf5_file.hpp"
+#include "io/snapshot_layout.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <system_error>
+
+#ifndef BALLAST_VERSION
+#define BALLAST_VERSION "unknown"
+#endif
+#ifndef BALLAST_GIT_REVISION
+#define BALLAST_GIT_REVISION "unknown"
+#endif
+
+namespace ballast::io {
+namespace fs = std::filesystem;
+
+std::string scenario_hash(const spec::Scenario& scenario) {
+  std::uint64_t h = 14695981039346656037ULL;
+  auto mix = [&h](const std::string& s) {
+    for (const char c : s) {
+      h ^= static_cast<unsigned char>(c);
+      h *= 1099511628211ULL;
+    }
+    h ^= 0xffU;  // separator, so "ab"+"c" and "a"+"bc" differ
+    h *= 1099511628211ULL;
+  };
+  mix(scenario.source_text);
+  for (const auto& o : scenario.overrides) mix(o);
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, h);
+  return buf;
+}
+
+std::string engine_version() { return BALLAST_VERSION; }
+std::string git_revision() { return BALLAST_GIT_REVISION; }
+
+fs::path snapshot_step_dir(const fs::path& run_dir, std::int64_t step) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "step_%09lld", static_cast<long long>(step));
+  return run_dir / "snapshots" / buf;
+}
+
+fs::path snapshot_rank_file(const fs::path& step_dir, int rank) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "rank_%04d.h5", rank);
+  return step_dir / buf;
+}
+
+namespace {
+
+/// Pushes a closed file's data to the disk before it gets its final name, so the rename never
+/// publishes a file whose blocks are still only in the page cache.
+void sync_file(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY);
+  if (fd < 0) throw SnapshotError(file.string() + ": cannot reopen to sync");
+  const int rc = ::fsync(fd);
+  ::close(fd);
+  if (rc != 0) throw SnapshotError(file.string() + ": fsync failed");
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : "\n") + s;
+  return out;
+}
+
+}  // namespace
+
+fs::path write_snapshot(const System& system, const spec::Scenario& scenario, const fs::path& step_dir) {
+  const Reducer& red = system.reducer();
+  const int rank = red.rank();
+  std::int64_t totals[3] = {static_cast<std::int64_t>(system.particles.n_owned),
+                            static_cast<std::int64_t>(system.bonds.size()),
+                            static_cast<std::int64_t>(system.bonds.breaks.size())};
+  red.sum(std::span<std::int64_t>(totals, 3));
+
+  const fs::path file = snapshot_rank_file(step_dir, rank);
+  const fs::path tmp = fs::path(file.string() + ".tmp");
+  std::error_code ec;
+  fs::create_directories(step_dir, ec);  // every rank may race here; only the outcome matters
+  if (!fs::is_directory(step_dir, ec)) throw SnapshotError(step_dir.string() + ": cannot create snapshot directory");
+  if (fs::exists(file, ec)) throw SnapshotError(file.string() + ": snapshot exists already; not overwriting it");
+  fs::remove(tmp, ec);  // left by a killed writer
+
+  ContactHistory pairs(3), wall_pairs(3);
+  system.save_contact_history(pairs);
+  system.save_wall_contact_history(wall_pairs);
+  const layout::HistoryTable pair_table = layout::history_table(pairs);
+  const layout::HistoryTable wall_table = layout::history_table(wall_pairs);
+
+  h5::File f = h5::File::create(tmp);
+  f.attribute("format", std::string("ballast-snapshot"));
+  f.attribute("format_version", snapshot_format_version);
+  f.attribute("step", system.step);
+  f.attribute("time", system.time);
+  f.attribute("cycle", std::int64_t{0});
+  f.attribute("rank", std::int64_t{rank});
+  f.attribute("ranks", std::int64_t{red.size()});
+  f.attribute("units", std::string("SI"));
+  f.attribute("scenario_name", scenario.name);
+  f.attribute("scenario_file", scenario.source_file);
+  f.attribute("scenario_hash", scenario_hash(scenario));
+  f.attribute("engine_version", engine_version());
+  f.attribute("git_revision", git_revision());
+  f.attribute("spheres", static_cast<std::int64_t>(system.particles.n_owned));
+  f.attribute("bonds", static_cast<std::int64_t>(system.bonds.size()));
+  f.attribute("breaks", static_cast<std::int64_t>(system.bonds.breaks.size()));
+  f.attribute("total_spheres", totals[0]);
+  f.attribute("total_bonds", totals[1]);
+  f.attribute("total_breaks", totals[2]);
+  f.attribute("pair_contacts", static_cast<std::int64_t>(pair_table.size()));
+  f.attribute("wall_contacts", static_cast<std::int64_t>(wall_table.size()));
+  f.attribute("dt", system.settings.dt);
+  f.attribute("rebuilds", system.rebuild_count());
+  f.attribute("energy_slip", system.energy.slip);
+  f.attribute("energy_dashpot", system.energy.dashpot);
+  f.attribute("energy_local_damping", system.energy.local_damping);
+  f.attribute("energy_wall_work", system.energy.wall_work);
+  f.attribute("energy_bond_released", system.energy.bond_released);
+  // Scenario text as a dataset: attributes are limited to 64 KiB and scenarios may be larger.
+  f.create_group("/scenario");
+  f.write_strings("/scenario/text", {scenario.source_text});
+  f.write_strings("/scenario/overrides", scenario.overrides);
+  f.attribute("scenario_overrides", joined(scenario.overrides));
+
+  layout::write_spheres(f, system.particles, system.particles.n_owned);
+  layout::write_bonds(f, system.bonds);
+  layout::write_history(f, "/contacts/pairs", pair_table);
+  layout::write_history(f, "/contacts/walls", wall_table);
+  layout::write_walls(f, layout::wall_table(system.walls));
+  f.close();
+  sync_file(tmp);
+  fs::rename(tmp, file, ec);
+  if (ec) throw SnapshotError(tmp.string() + ": cannot rename to " + file.filename().string() + ": " + ec.message());
+  return file;
+}
+
+SnapshotHeader read_snapshot_header(const fs::path& file) {
+  try {
+    const h5::File f = h5::File::open(file);
+    if (f.string_attribute("format") != "ballast-snapshot")
+      throw f.error("not a ballast snapshot (attribute format is '" + f.string_attribute("format") + "')");
+    const std::int64_t version = f.int_attribute("format_version");
+    if (version != snapshot_format_version)
+      throw f.error("snapshot format version " + std::to_string(version) + ", this build reads " +
+                    std::to_string(snapshot_format_version));
+    SnapshotHeader h;
+    h.step = f.int_attribute("step");
+    h.time = f.double_attribute("time");
+    h.cycle = f.int_attribute("cycle");
+    h.rank = static_cast<int>(f.int_attribute("rank"));
+    h.ranks = static_cast<int>(f.int_attribute("ranks"));
+    h.scenario_hash = f.string_attribute("scenario_hash");
+    h.engine_version = f.string_attribute("engine_version");
+    h.git_revision = f.string_attribute("git_revision");
+    h.spheres = f.int_attribute("spheres");
+    h.bonds = f.int_attribute("bonds");
+    h.breaks = f.int_attribute("breaks");
+    h.total_spheres = f.int_attribute("total_spheres");
+    h.total_bonds = f.int_attribute("total_bonds");
+    h.total_breaks = f.int_attribute("total_breaks");
+    return h;
+  } catch (const h5::Error& e) {
+    throw SnapshotError(e.what());
+  }
+}
+
+SnapshotWriter::SnapshotWriter(const spec::Scenario& scenario, fs::path run_dir, bool overwrite, bool quiet)
+    : scenario_(scenario), run_dir_(std::move(run_dir)), overwrite_(overwrite), quiet_(quiet) {}
+
+void SnapshotWriter::run_started(const System& system) {
+  if (scenario_.output.snapshot_every <= 0) return;
+  const Reducer& red = system.reducer();
+  const fs::path dir = run_dir_ / "snapshots";
+  std::error_code ec;
+  bool refuse = false;
+  if (red.rank() == 0 && fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+    if (overwrite_) {
+      fs::remove_all(dir, ec);
+      fs::remove_all(run_dir_ / "merged", ec);
+      if (!quiet_) std::printf("snapshots: removed the snapshots of an earlier run in %s (--overwrite)\n", dir.c_str());
+    } else {
+      refuse = true;
+    }
+  }
+  // The reduction doubles as a barrier: no rank writes before rank 0 has cleared the directory.
+  if (red.any(refuse))
+    throw SnapshotError(dir.string() + ": holds snapshots of an earlier run; pass --overwrite to replace them");
+}
+
+void SnapshotWriter::step_done(const System& system, const StageProgress& /*progress*/) {
+  const auto every = scenario_.output.snapshot_every;
+  if (every > 0 && system.step % every == 0 && system.step != last_step_) write(system);
+}
+
+void SnapshotWriter::write(const System& system) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path step_dir = snapshot_step_dir(run_dir_, system.step);
+  const Reducer& red = system.reducer();
+  std::error_code ec;
+  // Agreed over ranks before anyone writes, so one rank's refusal cannot leave others waiting.
+  const bool clash = fs::exists(snapshot_rank_file(step_dir, red.rank()), ec);
+  if (red.any(clash)) throw SnapshotError(step_dir.string() + ": snapshot exists already; not overwriting it");
+  fs::path file;
+  std::string failure;
+  try {
+    file = write_snapshot(system, scenario_, step_dir);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  if (red.any(!failure.empty()))
+    throw SnapshotError(failure.empty() ? "a snapshot failed on another rank" : failure);
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  bytes_ += static_cast<double>(fs::file_size(file, ec));
+  ++written_;
+  last_step_ = system.step;
+}
+
+void SnapshotWriter::run_finished(const System& system) {
+  if (scenario_.output.snapshot_every <= 0) return;
+  const Reducer& red = system.reducer();
+  const double slowest = red.max(seconds_);
+  const double bytes = red.sum(bytes_);
+  if (red.rank() != 0 || quiet_ || written_ == 0) return;
+  const double n = static_cast<double>(written_);
+  std::printf("snapshots: %lld written to %s, %.3g s each (slowest rank), %.3g MB each over %d rank file(s)\n",
+              static_cast<long long>(written_), (run_dir_ / "snapshots").c_str(), slowest / n, bytes / n / 1e6,
+              red.size());
+  std::fflush(stdout);
+}
+
+}  // namespace ballast::io

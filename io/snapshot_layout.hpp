@@ -1,0 +1,63 @@
+#pragma once
+// The datasets of a snapshot file, shared by the per-rank writer, the merger and the restart
+// reader, so the three cannot disagree on names, shapes or column order. Internal to io/.
+
+#include "engine/bond/bond_store.hpp"
+#include "engine/contact/contact_history.hpp"
+#include "engine/core/particles.hpp"
+#include "engine/walls/wall.hpp"
+#include "io/hdf5_file.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace ballast::io::layout {
+
+/// Columns of /bonds/section (the derived constants are recomputed on reading).
+inline const std::vector<std::string> section_columns = {"radius", "kn", "ks", "sigma_c", "cohesion", "tan_phi", "beta"};
+/// Columns of /bonds/state.
+inline const std::vector<std::string> state_columns = {"fn", "fs_x", "fs_y", "fs_z", "mt", "mb_x", "mb_y", "mb_z"};
+/// Columns of /walls/drive.
+inline const std::vector<std::string> drive_columns = {
+    "velocity_x", "velocity_y", "velocity_z", "direction_x", "direction_y", "direction_z", "amplitude",
+    "frequency", "phase", "start_time", "target_force", "cyclic_amplitude", "cyclic_frequency", "gain",
+    "max_speed"};
+/// Names of WallDrive::Kind values, by value.
+inline const std::vector<std::string> drive_kinds = {"fixed", "velocity", "sinusoid", "servo"};
+
+/// Contact histories as flat arrays (keys and three shear components each).
+struct HistoryTable {
+  std::vector<std::int64_t> a, b;
+  std::vector<std::uint32_t> feature;
+  std::vector<double> values;  ///< 3 per entry
+  [[nodiscard]] std::size_t size() const { return a.size(); }
+};
+
+/// The wall datasets: what a wall's motion state is at the snapshot.
+struct WallTable {
+  std::vector<std::string> name, kind;
+  std::vector<double> displacement, velocity, force;  ///< 3 per wall
+  std::vector<double> drive;                          ///< drive_columns per wall
+  [[nodiscard]] std::size_t size() const { return name.size(); }
+};
+
+/// Writes the first `n` spheres' restart fields as /spheres/<field name>.
+void write_spheres(const h5::File& f, const Particles& p, std::size_t n);
+/// Reads /spheres/* into `p` (resized, all owned); fields without `use_restart` are zeroed.
+void read_spheres(const h5::File& f, Particles& p, std::int64_t expected);
+
+void write_bonds(const h5::File& f, const BondStore& bonds);
+/// Reads /bonds/* and /breaks/* into `bonds` (cleared first).
+void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds, std::int64_t expected_breaks);
+void write_breaks(const h5::File& f, const std::vector<BreakEvent>& events);
+
+HistoryTable history_table(const ContactHistory& history);
+void write_history(const h5::File& f, const std::string& group, const HistoryTable& t);
+HistoryTable read_history(const h5::File& f, const std::string& group);
+
+WallTable wall_table(const std::vector<Wall>& walls);
+void write_walls(const h5::File& f, const WallTable& t);
+WallTable read_walls(const h5::File& f);
+
+}  // namespace ballast::io::layout
