@@ -9,6 +9,7 @@
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
 #include "io/snapshot.hpp"
+#include "io/snapshot_merge.hpp"
 
 #include <algorithm>
 #include <csignal>
@@ -22,12 +23,16 @@ constexpr const char* usage_text =
     "usage:\n"
     "  ballast run SCENARIO.yaml [--set key.path=value]... [--output DIR] [--overwrite] [--quiet]\n"
     "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
+    "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast version\n"
     "\n"
     "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
     "             --set walls.top.motion.velocity=[0,0,-0.01] (lists by index or by name)\n"
     "  --output   output directory (default: the scenario's output.directory)\n"
-    "  --overwrite  replace the files of an earlier run in the output directory\n";
+    "  --overwrite  replace the files of an earlier run in the output directory (merge: earlier\n"
+    "             merged files)\n"
+    "  merge      checks the per-rank snapshots of RUN_DIR/snapshots and writes one file per step\n"
+    "             (and an XDMF file for ParaView) to RUN_DIR/merged\n";
 
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int) { stop_signal = 1; }
@@ -138,6 +143,29 @@ int run_run(const std::vector<std::string>& args) {
   return 0;
 }
 
+/// `ballast merge RUN_DIR`: serial, on rank 0 only (the other ranks of an mpirun have nothing to do).
+int run_merge(const std::vector<std::string>& args) {
+  std::string dir;
+  bool overwrite = false;
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    if (args[k] == "--overwrite") overwrite = true;
+    else if (!args[k].empty() && args[k][0] == '-') throw std::invalid_argument("unknown option '" + args[k] + "'\n" + usage_text);
+    else if (dir.empty()) dir = args[k];
+    else throw std::invalid_argument("more than one run directory given");
+  }
+  if (dir.empty()) throw std::invalid_argument(std::string("no run directory given\n") + usage_text);
+  const mpi::MpiReducer world;
+  if (world.rank() != 0) return 0;
+  const io::MergeReport report = io::merge_run(dir, overwrite);
+  for (const auto& m : report.merged)
+    std::printf("merged step %lld: %d rank file(s), %lld spheres, %lld bonds, %lld break events -> %s (+ %s)\n",
+                static_cast<long long>(m.step), m.ranks, static_cast<long long>(m.spheres),
+                static_cast<long long>(m.bonds), static_cast<long long>(m.breaks), m.h5.c_str(),
+                m.xdmf.filename().c_str());
+  for (const auto& p : report.problems) std::fprintf(stderr, "ballast merge: %s\n", p.c_str());
+  return report.problems.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args) {
@@ -152,6 +180,7 @@ int dispatch(const std::vector<std::string>& args) {
   try {
     if (args[0] == "run") return run_run(args);
     if (args[0] == "check") return run_check(args);
+    if (args[0] == "merge") return run_merge(args);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "ballast: %s\n", e.what());
     return 2;
