@@ -63,8 +63,13 @@ StepFiles check_step(const fs::path& step_dir) {
   }
   if (ec) throw SnapshotError(step_dir.string() + ": cannot list: " + ec.message());
   if (found.empty()) {
-    problems.push_back(step_dir.string() + ": no rank files" +
-                       (unfinished.empty() ? std::string() : " (only unfinished .tmp files: a write was interrupted)"));
+    std::string msg = step_dir.string() + ": no rank files";
+    if (!unfinished.empty()) {
+      msg += "; only unfinished";
+      for (const auto& [rank, file] : unfinished) msg.append(" ").append(file.filename().string());
+      msg += " (a write was interrupted)";
+    }
+    problems.push_back(msg);
     throw SnapshotError("step " + std::to_string(out.step) + " cannot be merged:" + join_lines(problems));
   }
 

@@ -1,0 +1,170 @@
+// Per-rank snapshots and their merge on one rank: file contents, the XDMF description checked
+// against the HDF5 datasets, and the refusals (truncated, missing, existing files).
+
+#include "engine/scenario/builder.hpp"
+#include "engine/scenario/runner.hpp"
+#include "io/scenario_yaml.hpp"
+#include "io/snapshot.hpp"
+#include "io/snapshot_merge.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace ballast::io {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string tiny = std::string(BALLAST_SOURCE_DIR) + "/tests/io/data/tiny_bonded.yaml";
+
+/// A fresh directory under the build's temp area, removed at the end of the test.
+class SnapshotTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ballast_snapshot_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs the tiny scenario for `steps` squeeze steps with snapshots every `every` steps.
+  spec::Scenario run(std::int64_t steps, std::int64_t every, bool overwrite = false) {
+    spec::Scenario sc = load_scenario(tiny, {"stages.1.steps=" + std::to_string(steps),
+                                             "output.snapshot_every=" + std::to_string(every)});
+    System system;
+    build_system(sc, system);
+    ScenarioRunner runner(sc, system);
+    runner.prepare();
+    SnapshotWriter writer(sc, dir_, overwrite, true);
+    ObserverFanOut fan;
+    fan.add(writer);
+    runner.run(fan);
+    spheres_ = static_cast<std::int64_t>(system.particles.n_owned);
+    bonds_ = static_cast<std::int64_t>(system.bonds.size());
+    return sc;
+  }
+
+  fs::path dir_;
+  std::int64_t spheres_ = 0, bonds_ = 0;
+};
+
+TEST_F(SnapshotTest, WritesOneFilePerStepWithHeader) {
+  const spec::Scenario sc = run(100, 50);
+  for (const std::int64_t step : {50, 100}) {
+    const fs::path file = snapshot_rank_file(snapshot_step_dir(dir_, step), 0);
+    ASSERT_TRUE(fs::exists(file)) << file;
+    EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+    const SnapshotHeader h = read_snapshot_header(file);
+    EXPECT_EQ(h.step, step);
+    EXPECT_EQ(h.rank, 0);
+    EXPECT_EQ(h.ranks, 1);
+    EXPECT_EQ(h.cycle, 0);
+    EXPECT_EQ(h.scenario_hash, scenario_hash(sc));
+    EXPECT_EQ(h.spheres, spheres_);
+    EXPECT_EQ(h.total_spheres, spheres_);
+    EXPECT_EQ(h.bonds, bonds_);
+    EXPECT_FALSE(h.git_revision.empty());
+    EXPECT_EQ(h.engine_version, engine_version());
+    EXPECT_GT(h.time, 0.0);
+  }
+  EXPECT_EQ(dataset_shape(snapshot_rank_file(snapshot_step_dir(dir_, 50), 0), "/spheres/position"),
+            (std::vector<std::uint64_t>{static_cast<std::uint64_t>(spheres_), 3}));
+}
+
+TEST_F(SnapshotTest, HashDependsOnOverrides) {
+  spec::Scenario a = load_scenario(tiny);
+  spec::Scenario b = load_scenario(tiny, {"stages.1.steps=10"});
+  EXPECT_NE(scenario_hash(a), scenario_hash(b));
+  EXPECT_EQ(scenario_hash(a), scenario_hash(load_scenario(tiny)));
+}
+
+TEST_F(SnapshotTest, RefusesEarlierSnapshotsWithoutOverwrite) {
+  run(50, 50);
+  EXPECT_THROW(run(50, 50), SnapshotError);
+  EXPECT_NO_THROW(run(50, 50, true));  // --overwrite replaces them
+  EXPECT_TRUE(fs::exists(snapshot_rank_file(snapshot_step_dir(dir_, 50), 0)));
+}
+
+TEST_F(SnapshotTest, MergedXdmfMatchesDatasets) {
+  run(100, 100);
+  const MergeReport report = merge_run(dir_, false);
+  ASSERT_TRUE(report.problems.empty()) << report.problems.front();
+  ASSERT_EQ(report.merged.size(), 1U);
+  const MergedStep& m = report.merged.front();
+  EXPECT_EQ(m.spheres, spheres_);
+  EXPECT_EQ(m.bonds, bonds_);
+  std::ifstream in(m.xdmf);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string xml = text.str();
+  // Every DataItem names a dataset of the merged file with exactly the stated dimensions.
+  const std::regex item(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*>([^:<]+):([^<]+)</DataItem>)re");
+  int items = 0;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), item); it != std::sregex_iterator(); ++it, ++items) {
+    const std::string file = (*it)[2], path = (*it)[3];
+    EXPECT_EQ(file, m.h5.filename().string());
+    std::vector<std::uint64_t> dims;
+    std::istringstream ds((*it)[1].str());
+    for (std::uint64_t d = 0; ds >> d;) dims.push_back(d);
+    EXPECT_EQ(dataset_shape(m.xdmf.parent_path() / file, path), dims) << path;
+  }
+  EXPECT_EQ(items, 12);  // 9 for the spheres grid, 3 for the bonds grid
+  EXPECT_NE(xml.find("TopologyType=\"Polyline\" NumberOfElements=\"" + std::to_string(bonds_) + "\""), std::string::npos);
+  EXPECT_NE(xml.find("TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(spheres_) + "\""),
+            std::string::npos);
+  // A second merge does not replace the first without being asked.
+  const MergeReport again = merge_run(dir_, false);
+  ASSERT_EQ(again.problems.size(), 1U);
+  EXPECT_NE(again.problems[0].find("exists already"), std::string::npos) << again.problems[0];
+  EXPECT_TRUE(merge_run(dir_, true).problems.empty());
+}
+
+TEST_F(SnapshotTest, TruncatedRankFileIsNamedAndNothingIsWritten) {
+  run(50, 50);
+  const fs::path step = snapshot_step_dir(dir_, 50);
+  const fs::path file = snapshot_rank_file(step, 0);
+  fs::resize_file(file, fs::file_size(file) / 2);
+  EXPECT_THROW(read_snapshot_header(file), SnapshotError);
+  try {
+    merge_step(step, dir_ / "merged", false);
+    FAIL() << "merge of a truncated file succeeded";
+  } catch (const SnapshotError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(file.string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find("truncated or corrupt"), std::string::npos) << msg;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "merged" / "step_000000050.h5"));
+}
+
+TEST_F(SnapshotTest, InterruptedWriteIsReportedAsMissing) {
+  run(50, 50);
+  const fs::path step = snapshot_step_dir(dir_, 50);
+  const fs::path file = snapshot_rank_file(step, 0);
+  fs::rename(file, file.string() + ".tmp");  // what a kill between write and rename leaves
+  try {
+    merge_step(step, dir_ / "merged", false);
+    FAIL() << "merge of an interrupted step succeeded";
+  } catch (const SnapshotError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("rank_0000.h5"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("interrupted"), std::string::npos) << msg;
+  }
+}
+
+TEST_F(SnapshotTest, GarbageFileIsNotASnapshot) {
+  const fs::path file = dir_ / "rank_0000.h5";
+  std::ofstream(file) << "not hdf5";
+  try {
+    (void)read_snapshot_header(file);
+    FAIL();
+  } catch (const SnapshotError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": not an HDF5 file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ballast::io
