@@ -13,6 +13,7 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_S
 if(NOT ballast_git_result EQUAL 0 OR ballast_git_revision STREQUAL "")
   set(ballast_git_revision "unknown")
 endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/snapshot.cpp PROPERTIES COMPILE_DEFINITIONS
-  "BALLAST_VERSION=\"${PROJECT_VERSION}\";BALLAST_GIT_REVISION=\"${ballast_git_revision}\"")
+# A generated header (rewritten only when its text changes), so a new commit rebuilds one file.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/build_info.hpp @ONLY)
+target_include_directories(io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(io PROPERTIES OUTPUT_NAME ballast_io POSITION_INDEPENDENT_CODE ON)

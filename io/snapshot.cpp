@@ -1,5 +1,6 @@
 #include "io/snapshot.hpp"
 
+#include "io/build_info.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/snapshot_layout.hpp"
 
@@ -10,13 +11,6 @@
 #include <cinttypes>
 #include <cstdio>
 #include <system_error>
-
-#ifndef BALLAST_VERSION
-#define BALLAST_VERSION "unknown"
-#endif
-#ifndef BALLAST_GIT_REVISION
-#define BALLAST_GIT_REVISION "unknown"
-#endif
 
 namespace ballast::io {
 namespace fs = std::filesystem;

@@ -56,6 +56,31 @@ if(mpi_tests)
   endforeach()
 endif()
 
+# Snapshots end to end at 2 ranks: run, merge, Python post-processing checks, refused merges. Needs
+# a Python with h5py, numpy and matplotlib (Debian's python3-*; a pyenv python on PATH may lack them).
+set(ballast_post_python "")
+foreach(candidate python3 /usr/bin/python3)
+  find_program(ballast_python_path NAMES ${candidate} NO_CACHE)
+  if(ballast_python_path)
+    execute_process(COMMAND ${ballast_python_path} -c "import h5py, numpy, matplotlib"
+                    RESULT_VARIABLE ballast_python_ok OUTPUT_QUIET ERROR_QUIET)
+    if(ballast_python_ok EQUAL 0)
+      set(ballast_post_python ${ballast_python_path})
+      break()
+    endif()
+  endif()
+  unset(ballast_python_path)
+endforeach()
+if(ballast_post_python)
+  add_test(NAME io.snapshot_pipeline
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/snapshot_pipeline.sh $<TARGET_FILE:ballast> ${ballast_post_python}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(io.snapshot_pipeline PROPERTIES LABELS "mpi;unit" TIMEOUT 300 PROCESSORS 2)
+else()
+  message(WARNING "no python3 with h5py, numpy and matplotlib: io.snapshot_pipeline is not built "
+                  "(apt-get install python3-h5py python3-numpy python3-matplotlib)")
+endif()
+
 # Weak scaling with oversubscribed ranks (1, 2, 4, 8): exact sphere and bond counts at every size.
 add_test(NAME decomposition.weak_scaling
          COMMAND ${PROJECT_SOURCE_DIR}/bench/scaling/weak.sh $<TARGET_FILE:ballast>)

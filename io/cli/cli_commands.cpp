@@ -109,7 +109,16 @@ int run_run(const std::vector<std::string>& args) {
   mpi::MpiHalo halo(MPI_COMM_WORLD, ds);
   system.set_halo(&halo);
   const std::string dir = o.output.empty() ? sc.output.directory : o.output;
-  if (world.rank() == 0) io::prepare_output_directory(dir, o.overwrite);
+  // Checked on rank 0 and agreed by all: a refusal on rank 0 alone would leave the others waiting.
+  std::string refused;
+  if (world.rank() == 0) {
+    try {
+      io::prepare_output_directory(dir, o.overwrite);
+    } catch (const std::exception& e) {
+      refused = e.what();
+    }
+  }
+  if (world.any(!refused.empty())) throw std::runtime_error(world.rank() == 0 ? refused : "output directory refused by rank 0");
 
   ScenarioRunner runner(sc, system);
   std::signal(SIGINT, on_stop_signal);

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# End to end at 2 ranks: run the tiny bonded scenario with snapshots, merge, check the merged files
+# with the Python post-processing test, then check that merge refuses a missing rank file and a
+# rank file of another run, naming them, while still merging the intact steps.
+#   snapshot_pipeline.sh BALLAST_BINARY PYTHON SOURCE_DIR
+set -euo pipefail
+ballast=$1
+python=$2
+source_dir=$3
+mpi=(mpirun --oversubscribe)
+[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+scenario=$source_dir/tests/io/data/tiny_bonded.yaml
+fail() { echo "snapshot_pipeline: $*" >&2; exit 1; }
+
+"${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/run" --quiet >/dev/null
+for step in 000000200 000000400 000000600; do
+  for rank in 0000 0001; do
+    [ -f "$scratch/run/snapshots/step_$step/rank_$rank.h5" ] || fail "rank_$rank.h5 of step $step missing"
+  done
+done
+"$ballast" merge "$scratch/run"
+BALLAST_RUN_DIR="$scratch/run" BALLAST_SOURCE_DIR="$source_dir" "$python" "$source_dir/tests/io/python/test_post.py"
+
+# A second run into the same directory without --overwrite is refused before it writes anything.
+if "${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/run" --quiet >/dev/null 2>"$scratch/err"; then
+  fail "a second run overwrote the first one's snapshots"
+fi
+grep -q "already holds a run" "$scratch/err" || fail "unexpected refusal: $(cat "$scratch/err")"
+
+# Broken steps: rank 1 missing at step 200, rank 1 of another scenario (other hash) at step 400.
+"${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/other" --quiet --set stages.1.steps=400 >/dev/null
+cp -r "$scratch/run/snapshots" "$scratch/broken-snapshots"
+mkdir -p "$scratch/broken" && mv "$scratch/broken-snapshots" "$scratch/broken/snapshots"
+rm "$scratch/broken/snapshots/step_000000200/rank_0001.h5"
+cp "$scratch/other/snapshots/step_000000400/rank_0001.h5" "$scratch/broken/snapshots/step_000000400/rank_0001.h5"
+if "$ballast" merge "$scratch/broken" >"$scratch/out" 2>"$scratch/err"; then fail "merge accepted broken steps"; fi
+grep -q "step_000000200/rank_0001.h5: missing" "$scratch/err" || fail "missing rank not named: $(cat "$scratch/err")"
+grep -q "step_000000400/rank_0001.h5: scenario hash" "$scratch/err" || fail "foreign rank not named: $(cat "$scratch/err")"
+grep -q "merged step 600" "$scratch/out" || fail "the intact step was not merged"
+[ ! -e "$scratch/broken/merged/step_000000200.h5" ] && [ ! -e "$scratch/broken/merged/step_000000400.h5" ] ||
+  fail "a partial merged file was written"
+echo "snapshot_pipeline: OK"
