@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
@@ -67,7 +68,8 @@ std::string joined(const std::vector<std::string>& items) {
 
 }  // namespace
 
-fs::path write_snapshot(const System& system, const spec::Scenario& scenario, const fs::path& step_dir) {
+fs::path write_snapshot(const System& system, const spec::Scenario& scenario, const fs::path& step_dir,
+                        const StageProgress* progress) {
   const Reducer& red = system.reducer();
   const int rank = red.rank();
   std::int64_t totals[3] = {static_cast<std::int64_t>(system.particles.n_owned),
@@ -118,6 +120,14 @@ fs::path write_snapshot(const System& system, const spec::Scenario& scenario, co
   f.attribute("energy_local_damping", system.energy.local_damping);
   f.attribute("energy_wall_work", system.energy.wall_work);
   f.attribute("energy_bond_released", system.energy.bond_released);
+  const StageProgress none;
+  const StageProgress& p = progress != nullptr ? *progress : none;
+  f.attribute("stage_index", static_cast<std::int64_t>(p.index));
+  f.attribute("stage_steps", p.steps);
+  f.attribute("stage_start_time", p.start_time);
+  f.attribute("stage_travel_start_x", p.travel_start.x());
+  f.attribute("stage_travel_start_y", p.travel_start.y());
+  f.attribute("stage_travel_start_z", p.travel_start.z());
   // Scenario text as a dataset: attributes are limited to 64 KiB and scenarios may be larger.
   f.create_group("/scenario");
   f.write_strings("/scenario/text", {scenario.source_text});
@@ -166,6 +176,88 @@ SnapshotHeader read_snapshot_header(const fs::path& file) {
   }
 }
 
+void read_snapshot_state(const fs::path& file, RestoredState& state, ResumePoint& at) {
+  const SnapshotHeader h = read_snapshot_header(file);
+  try {
+    const h5::File f = h5::File::open(file);
+    layout::read_spheres(f, state.particles, h.spheres);
+    layout::read_bonds(f, state.bonds, h.bonds, h.breaks);
+    for (auto [group, history] : {std::pair{"/contacts/pairs", &state.pair_history},
+                                  std::pair{"/contacts/walls", &state.wall_history}}) {
+      const layout::HistoryTable t = layout::read_history(f, group);
+      history->clear();
+      history->reserve(t.size());
+      for (std::size_t k = 0; k < t.size(); ++k)
+        history->store(ContactKey{t.a[k], t.b[k], t.feature[k]}, std::span<const double>(&t.values[3 * k], 3));
+    }
+    const layout::WallTable w = layout::read_walls(f);
+    state.walls.assign(w.size(), RestoredWall{});
+    const std::size_t nd = layout::drive_columns.size();
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      RestoredWall& r = state.walls[k];
+      r.name = w.name[k];
+      r.displacement = Vec3(w.displacement[3 * k], w.displacement[3 * k + 1], w.displacement[3 * k + 2]);
+      r.velocity = Vec3(w.velocity[3 * k], w.velocity[3 * k + 1], w.velocity[3 * k + 2]);
+      r.force = Vec3(w.force[3 * k], w.force[3 * k + 1], w.force[3 * k + 2]);
+      r.contact_stiffness = w.contact_stiffness[k];
+      const double* q = &w.placement[9 * k];
+      r.offset = Vec3(q[0], q[1], q[2]);
+      r.lo = Vec3(q[3], q[4], q[5]);
+      r.hi = Vec3(q[6], q[7], q[8]);
+      const auto kind = std::find(layout::drive_kinds.begin(), layout::drive_kinds.end(), w.kind[k]);
+      r.drive.kind = static_cast<WallDrive::Kind>(kind - layout::drive_kinds.begin());
+      const double* d = &w.drive[k * nd];
+      r.drive.velocity = Vec3(d[0], d[1], d[2]);
+      r.drive.direction = Vec3(d[3], d[4], d[5]);
+      r.drive.amplitude = d[6];
+      r.drive.frequency = d[7];
+      r.drive.phase = d[8];
+      r.drive.start_time = d[9];
+      r.drive.target_force = d[10];
+      r.drive.cyclic_amplitude = d[11];
+      r.drive.cyclic_frequency = d[12];
+      r.drive.gain = d[13];
+      r.drive.max_speed = d[14];
+    }
+    state.step = h.step;
+    state.time = h.time;
+    state.dt = f.double_attribute("dt");
+    state.rebuilds = f.int_attribute("rebuilds");
+    state.energy.slip = f.double_attribute("energy_slip");
+    state.energy.dashpot = f.double_attribute("energy_dashpot");
+    state.energy.local_damping = f.double_attribute("energy_local_damping");
+    state.energy.wall_work = f.double_attribute("energy_wall_work");
+    state.energy.bond_released = f.double_attribute("energy_bond_released");
+    at.progress.index = static_cast<std::size_t>(f.int_attribute("stage_index"));
+    at.progress.steps = f.int_attribute("stage_steps");
+    at.progress.start_time = f.double_attribute("stage_start_time");
+    at.progress.travel_start = Vec3(f.double_attribute("stage_travel_start_x"), f.double_attribute("stage_travel_start_y"),
+                                    f.double_attribute("stage_travel_start_z"));
+  } catch (const h5::Error& e) {
+    throw SnapshotError(e.what());
+  }
+}
+
+void read_restart(const fs::path& step_dir, int rank, int ranks, const spec::Scenario& scenario,
+                  RestoredState& state, ResumePoint& at) {
+  const fs::path file = snapshot_rank_file(step_dir, rank);
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    const bool tmp = fs::exists(file.string() + ".tmp", ec);
+    throw SnapshotError(file.string() + (tmp ? ": missing (only its .tmp: the write was interrupted)" : ": missing") +
+                        "; a restart needs one file per rank of the run that wrote it");
+  }
+  const SnapshotHeader h = read_snapshot_header(file);
+  if (h.ranks != ranks)
+    throw SnapshotError(file.string() + ": written by " + std::to_string(h.ranks) + " rank(s); restart with mpirun -np " +
+                        std::to_string(h.ranks) + " (this run has " + std::to_string(ranks) + ")");
+  if (h.rank != rank) throw SnapshotError(file.string() + ": holds rank " + std::to_string(h.rank));
+  if (h.scenario_hash != scenario_hash(scenario))
+    throw SnapshotError(file.string() + ": written for another scenario text or other --set overrides (hash " +
+                        h.scenario_hash + ", this run " + scenario_hash(scenario) + ")");
+  read_snapshot_state(file, state, at);
+}
+
 SnapshotWriter::SnapshotWriter(const spec::Scenario& scenario, fs::path run_dir, bool overwrite, bool quiet)
     : scenario_(scenario), run_dir_(std::move(run_dir)), overwrite_(overwrite), quiet_(quiet) {}
 
@@ -189,12 +281,12 @@ void SnapshotWriter::run_started(const System& system) {
     throw SnapshotError(dir.string() + ": holds snapshots of an earlier run; pass --overwrite to replace them");
 }
 
-void SnapshotWriter::step_done(const System& system, const StageProgress& /*progress*/) {
+void SnapshotWriter::step_done(const System& system, const StageProgress& progress) {
   const auto every = scenario_.output.snapshot_every;
-  if (every > 0 && system.step % every == 0 && system.step != last_step_) write(system);
+  if (every > 0 && system.step % every == 0 && system.step != last_step_) write(system, progress);
 }
 
-void SnapshotWriter::write(const System& system) {
+void SnapshotWriter::write(const System& system, const StageProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path step_dir = snapshot_step_dir(run_dir_, system.step);
   const Reducer& red = system.reducer();
@@ -205,7 +297,7 @@ void SnapshotWriter::write(const System& system) {
   fs::path file;
   std::string failure;
   try {
-    file = write_snapshot(system, scenario_, step_dir);
+    file = write_snapshot(system, scenario_, step_dir, &progress);
   } catch (const std::exception& e) {
     failure = e.what();
   }

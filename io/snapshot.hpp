@@ -5,6 +5,7 @@
 // snapshot intact. Layout and reasons: io/README.md.
 
 #include "engine/scenario/runner.hpp"
+#include "engine/system/system_state.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -54,8 +55,17 @@ struct SnapshotHeader {
 
 /// Writes this rank's snapshot of `system` into `step_dir` (created if needed) and returns the
 /// file. Collective: one small sum of counts over ranks. Refuses an existing rank file.
+/// `progress` (stage and steps into it) lets a restart continue mid-stage.
 std::filesystem::path write_snapshot(const System& system, const spec::Scenario& scenario,
-                                     const std::filesystem::path& step_dir);
+                                     const std::filesystem::path& step_dir, const StageProgress* progress = nullptr);
+
+/// Reads one rank file completely into `state` and the stage position into `at`.
+void read_snapshot_state(const std::filesystem::path& file, RestoredState& state, ResumePoint& at);
+
+/// Reads rank `rank`'s file of snapshot directory `step_dir` for a restart of `scenario` at
+/// `ranks` ranks: the rank count and scenario hash must match (errors name the file).
+void read_restart(const std::filesystem::path& step_dir, int rank, int ranks, const spec::Scenario& scenario,
+                  RestoredState& state, ResumePoint& at);
 
 /// Reads and checks the header of a rank or merged file; throws SnapshotError naming the file.
 SnapshotHeader read_snapshot_header(const std::filesystem::path& file);
@@ -75,7 +85,7 @@ class SnapshotWriter final : public RunObserver {
   [[nodiscard]] double seconds() const { return seconds_; }
 
  private:
-  void write(const System& system);
+  void write(const System& system, const StageProgress& progress);
 
   const spec::Scenario& scenario_;
   std::filesystem::path run_dir_;

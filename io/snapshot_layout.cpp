@@ -198,6 +198,10 @@ WallTable wall_table(const std::vector<Wall>& walls) {
     put3(t.displacement, w.displacement());
     put3(t.velocity, w.velocity());
     put3(t.force, w.force);
+    t.contact_stiffness.push_back(w.contact_stiffness);
+    put3(t.placement, w.geometry().offset());
+    put3(t.placement, w.geometry().lo());
+    put3(t.placement, w.geometry().hi());
     put3(t.drive, d.velocity);
     put3(t.drive, d.direction);
     t.drive.insert(t.drive.end(), {d.amplitude, d.frequency, d.phase, d.start_time, d.target_force,
@@ -213,6 +217,8 @@ void write_walls(const h5::File& f, const WallTable& t) {
   f.write<double>("/walls/displacement", t.displacement, 3);
   f.write<double>("/walls/velocity", t.velocity, 3);
   f.write<double>("/walls/force", t.force, 3);
+  f.write<double>("/walls/contact_stiffness", t.contact_stiffness);
+  f.write<double>("/walls/placement", t.placement, 9);  // offset, lo, hi of the geometry (restart)
   f.write<double>("/walls/drive", t.drive, drive_columns.size());
   f.write_strings("/walls/drive_columns", drive_columns);
 }
@@ -229,6 +235,8 @@ WallTable read_walls(const h5::File& f) {
   t.displacement = f.read<double>("/walls/displacement", 3, n);
   t.velocity = f.read<double>("/walls/velocity", 3, n);
   t.force = f.read<double>("/walls/force", 3, n);
+  t.contact_stiffness = f.read<double>("/walls/contact_stiffness", 0, n);
+  t.placement = f.read<double>("/walls/placement", 9, n);
   t.drive = f.read<double>("/walls/drive", drive_columns.size(), n);
   return t;
 }

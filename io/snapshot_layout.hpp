@@ -39,6 +39,8 @@ struct WallTable {
   std::vector<std::string> name, kind;
   std::vector<double> displacement, velocity, force;  ///< 3 per wall
   std::vector<double> drive;                          ///< drive_columns per wall
+  std::vector<double> contact_stiffness;              ///< N/m, for servo gains on restart
+  std::vector<double> placement;                      ///< 9 per wall: geometry offset, lo, hi
   [[nodiscard]] std::size_t size() const { return name.size(); }
 };
 

@@ -72,18 +72,37 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/
   if (stage.install_bonds || !scenario_.timestep.fixed) choose_timestep(&stage);
 }
 
-void ScenarioRunner::run(RunObserver& observer, std::size_t first_stage) {
+void ScenarioRunner::run(RunObserver& observer, std::size_t first_stage) { run_from(observer, first_stage, nullptr); }
+
+void ScenarioRunner::resume(RunObserver& observer, const ResumePoint& at) {
+  if (at.progress.index >= scenario_.stages.size())
+    throw std::invalid_argument("resume: stage " + std::to_string(at.progress.index) + " is not in the scenario");
+  run_from(observer, at.progress.index, &at);
+}
+
+void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, const ResumePoint* at) {
   if (!system_.initialized()) prepare();
   observer.run_started(system_);
   for (std::size_t s = first_stage; s < scenario_.stages.size() && !stop_requested_; ++s) {
     const spec::Stage& stage = scenario_.stages[s];
-    start_stage(stage, s);
+    const bool resumed = at != nullptr && s == first_stage;
     StageProgress prog;
     prog.index = s;
     prog.stage = &stage;
-    const double t0 = system_.time;
     const Wall* travel_wall = stage.travel ? &wall_named(stage.travel->wall, stage.name) : nullptr;
-    const Vec3 travel_start = travel_wall ? travel_wall->displacement() : Vec3::Zero();
+    if (resumed) {
+      system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
+      system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
+      prog.steps = at->progress.steps;
+      prog.start_time = at->progress.start_time;
+      prog.travel_start = at->progress.travel_start;
+    } else {
+      start_stage(stage, s);
+      prog.start_time = system_.time;
+      prog.travel_start = travel_wall ? travel_wall->displacement() : Vec3::Zero();
+    }
+    const double t0 = prog.start_time;
+    const Vec3 travel_start = prog.travel_start;
     observer.stage_started(system_, prog);
 
     bool met = false;
@@ -100,6 +119,10 @@ void ScenarioRunner::run(RunObserver& observer, std::size_t first_stage) {
 
       if (scenario_.mass_scaling.target_step && prog.steps > 0 && prog.steps % rescale_interval == 0)
         choose_timestep(&stage);
+      // Snapshots follow a forced neighbour rebuild, so a restart (which must rebuild) continues
+      // with the same list as the original run: bit-identical at the same rank count.
+      const auto every = scenario_.output.snapshot_every;
+      if (every > 0 && (system_.step + 1) % every == 0) system_.request_rebuild();
       system_.advance();
       ++prog.steps;
       if (stop_flag_ != nullptr && prog.steps % 16 == 0 && system_.reducer().any(*stop_flag_ != 0))

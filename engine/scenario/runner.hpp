@@ -18,6 +18,13 @@ struct StageProgress {
   std::int64_t steps = 0;          ///< steps done in this stage
   double fraction = -1.0;          ///< estimated fraction done (-1 when unknown)
   double solve_ratio = -1.0;       ///< last measured ratio (-1 when not measured)
+  double start_time = 0.0;         ///< simulated time at the start of the stage, s
+  Vec3 travel_start = Vec3::Zero();  ///< displacement of the stage's travel wall at its start
+};
+
+/// Where a restarted run picks up: inside stage `progress.index`, `progress.steps` steps done.
+struct ResumePoint {
+  StageProgress progress;
 };
 
 /// Receives the run's events. Every method has an empty default.
@@ -48,6 +55,9 @@ class ScenarioRunner {
   void prepare();
   /// Runs every stage from `first_stage` on.
   void run(RunObserver& observer, std::size_t first_stage = 0);
+  /// Continues a restored run (System::restore) from `at` without repeating the stage's start
+  /// actions: its wall drives, time step and masses come from the snapshot.
+  void resume(RunObserver& observer, const ResumePoint& at);
   /// Requests a clean stop at the end of the current step.
   void request_stop() { stop_requested_ = true; }
   /// A flag a signal handler sets; checked every step (agreed over ranks every few steps).
@@ -62,6 +72,7 @@ class ScenarioRunner {
  private:
   void choose_timestep(const spec::Stage* stage);
   void start_stage(const spec::Stage& stage, std::size_t index);
+  void run_from(RunObserver& observer, std::size_t first_stage, const ResumePoint* at);
   [[nodiscard]] Wall& wall_named(const std::string& name, const std::string& stage_name);
 
   const spec::Scenario& scenario_;

@@ -20,6 +20,8 @@
 
 namespace ballast {
 
+struct RestoredState;  // engine/system/system_state.hpp
+
 /// Energy bookkeeping. Cumulative terms only grow; the rest are evaluated on demand.
 struct EnergyLedger {
   double slip = 0.0;           ///< dissipated by Coulomb slip, J
@@ -138,6 +140,9 @@ class System {
   void save_contact_history(ContactHistory& history) const;
   /// Saves live wall-contact history (key: sphere ID, wall index, feature) into `history`.
   void save_wall_contact_history(ContactHistory& history) const;  // system_state.cpp
+  /// Replaces the dynamic state by a snapshot's (restart) and rebuilds the neighbour list as the
+  /// original run did at that step; forces come from the snapshot. system_state.cpp.
+  void restore(const RestoredState& state);
 
  private:
   struct WallSlot {

@@ -1,7 +1,12 @@
 // System state for snapshots and restarts: the parts of the running model that live in private
-// arrays (wall-contact history), read out by key. Kept apart from system.cpp, the time step.
+// arrays (wall-contact history), read out by key, and the restore of a snapshot. Kept apart
+// from system.cpp, the time step.
 
 #include "engine/system/system.hpp"
+#include "engine/system/system_state.hpp"
+
+#include <stdexcept>
+#include <string>
 
 namespace ballast {
 
@@ -15,6 +20,57 @@ void System::save_wall_contact_history(ContactHistory& history) const {
       history.store(ContactKey{particles.id[c.sphere], c.wall, s.feature}, values);
     }
   }
+}
+
+}  // namespace ballast
+
+namespace ballast {
+
+void System::restore(const RestoredState& s) {
+  if (s.walls.size() != walls.size())
+    throw std::invalid_argument("System::restore: the snapshot has " + std::to_string(s.walls.size()) +
+                                " walls, the scenario " + std::to_string(walls.size()));
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const RestoredWall& w = s.walls[k];
+    if (w.name != walls[k].name())
+      throw std::invalid_argument("System::restore: wall " + std::to_string(k) + " is '" + w.name +
+                                  "' in the snapshot, '" + walls[k].name() + "' in the scenario");
+    walls[k].restore_motion(w.offset, w.lo, w.hi, w.displacement, w.velocity);
+    walls[k].force = w.force;
+    walls[k].contact_stiffness = w.contact_stiffness;
+    walls[k].set_drive(w.drive);
+  }
+  particles = s.particles;
+  particles.n_ghost = 0;
+  particles.resize(particles.n_owned);
+  bonds = s.bonds;
+  saved_contacts_ = s.pair_history;
+  saved_wall_contacts_ = s.wall_history;
+  step = s.step;
+  time = s.time;
+  settings.dt = s.dt;
+  energy = s.energy;
+
+  // The rebuild the original run did at this step (snapshots follow a forced rebuild), from the
+  // restored histories instead of a live list; mirrors System::rebuild() steps 2 and 3. No cell
+  // sort: the file holds the spheres in the order that rebuild left them.
+  rebuilds_ = s.rebuilds - 1;
+  measure_work();
+  OwnedState owned{saved_contacts_, saved_wall_contacts_, bonds, work_};
+  halo_->exchange(particles, domain, ghost_cutoff(), owned);
+  neighbors_.build(particles, settings.skin);
+  restore_history();
+  map_ids();
+  contact_inv_mass_.resize(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    contact_inv_mass_[i] = (particles.fixity[i] & fix_translation) == fix_translation ? 0.0 : particles.inv_mass[i];
+  find_wall_candidates();
+  x_at_rebuild_.assign(particles.x.begin(), particles.x.begin() + static_cast<std::ptrdiff_t>(particles.n_owned));
+  for (auto& wall : walls) wall.mark_rebuild();
+  ++rebuilds_;
+  rebuild_requested_ = false;
+  prepared_ = true;
+  initialized_ = true;  // forces and torques are the snapshot's, no force pass
 }
 
 }  // namespace ballast

@@ -87,6 +87,14 @@ class WallGeometry {
 
   /// Rigid translation of the whole wall, O(1).
   void translate(const Vec3& d);
+  /// World offset of the local frame; with lo() and hi() the placement a snapshot records.
+  [[nodiscard]] const Vec3& offset() const { return offset_; }
+  /// Puts the wall exactly where a snapshot recorded it (restart).
+  void restore_placement(const Vec3& offset, const Vec3& lo, const Vec3& hi) {
+    offset_ = offset;
+    lo_ = lo;
+    hi_ = hi;
+  }
   /// Rigid rotation by q about `center`; O(1) for the query, O(vertices) to refresh the bounds.
   void rotate_about(const Vec3& center, const Quat& q);
 

@@ -65,6 +65,13 @@ class Wall {
   /// Distance moved since the last neighbour rebuild, m.
   [[nodiscard]] double moved_since_rebuild() const { return (displacement_ - at_rebuild_).norm(); }
   void mark_rebuild() { at_rebuild_ = displacement_; }
+  /// Puts the wall back where a snapshot found it (restart): placement, displacement, velocity.
+  void restore_motion(const Vec3& offset, const Vec3& lo, const Vec3& hi, const Vec3& displacement,
+                      const Vec3& velocity) {
+    geometry_.restore_placement(offset, lo, hi);
+    displacement_ = displacement;
+    velocity_ = velocity;
+  }
 
  private:
   std::string name_;

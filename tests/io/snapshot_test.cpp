@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -45,11 +47,24 @@ class SnapshotTest : public ::testing::Test {
     runner.run(fan);
     spheres_ = static_cast<std::int64_t>(system.particles.n_owned);
     bonds_ = static_cast<std::int64_t>(system.bonds.size());
+    final_ = by_id(system.particles);
+    final_step_ = system.step;
     return sc;
+  }
+
+  /// Positions, velocities and angular velocities keyed by ID (exact doubles).
+  static std::map<ParticleId, std::array<double, 9>> by_id(const Particles& p) {
+    std::map<ParticleId, std::array<double, 9>> out;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      out[p.id[i]] = {p.x[i].x(), p.x[i].y(), p.x[i].z(), p.v[i].x(), p.v[i].y(), p.v[i].z(),
+                      p.w[i].x(), p.w[i].y(), p.w[i].z()};
+    return out;
   }
 
   fs::path dir_;
   std::int64_t spheres_ = 0, bonds_ = 0;
+  std::map<ParticleId, std::array<double, 9>> final_;
+  std::int64_t final_step_ = 0;
 };
 
 TEST_F(SnapshotTest, WritesOneFilePerStepWithHeader) {
@@ -164,6 +179,48 @@ TEST_F(SnapshotTest, GarbageFileIsNotASnapshot) {
   } catch (const SnapshotError& e) {
     EXPECT_NE(std::string(e.what()).find(file.string() + ": not an HDF5 file"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(SnapshotTest, RestartContinuesBitIdentically) {
+  // N = 200 steps of squeezing (bonds breaking) with a snapshot halfway; the restart from it
+  // must end exactly where the uninterrupted run ended.
+  const spec::Scenario sc = run(200, 100);
+  const auto reference = final_;
+  System system;
+  build_system(sc, system);
+  RestoredState state;
+  ResumePoint at;
+  read_restart(snapshot_step_dir(dir_, 100), 0, 1, sc, state, at);
+  EXPECT_EQ(state.step, 100);
+  EXPECT_EQ(at.progress.index, 1U);
+  system.restore(state);
+  ScenarioRunner runner(sc, system);
+  SnapshotWriter writer(sc, dir_ / "restart", false, true);
+  ObserverFanOut fan;
+  fan.add(writer);
+  runner.resume(fan, at);
+  EXPECT_EQ(system.step, final_step_);
+  const auto restarted = by_id(system.particles);
+  ASSERT_EQ(restarted.size(), reference.size());
+  std::size_t differ = 0;
+  for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
+  EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
+  EXPECT_GT(system.bonds.broken_total(), 0U);
+}
+
+TEST_F(SnapshotTest, RestartRefusesOtherRankCountOrScenario) {
+  const spec::Scenario sc = run(50, 50);
+  RestoredState state;
+  ResumePoint at;
+  EXPECT_THROW(read_restart(snapshot_step_dir(dir_, 50), 0, 2, sc, state, at), SnapshotError);
+  const spec::Scenario other = load_scenario(tiny, {"stages.1.steps=7"});
+  try {
+    read_restart(snapshot_step_dir(dir_, 50), 0, 1, other, state, at);
+    FAIL();
+  } catch (const SnapshotError& e) {
+    EXPECT_NE(std::string(e.what()).find("another scenario"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_restart(snapshot_step_dir(dir_, 60), 0, 1, sc, state, at), SnapshotError);
 }
 
 }  // namespace
