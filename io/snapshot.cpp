@@ -12,6 +12,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <system_error>
+#include <type_traits>
 
 namespace ballast::io {
 namespace fs = std::filesystem;
@@ -58,6 +59,23 @@ void sync_file(const fs::path& file) {
   const int rc = ::fsync(fd);
   ::close(fd);
   if (rc != 0) throw SnapshotError(file.string() + ": fsync failed");
+}
+
+/// Appends every field of `part`'s owned spheres to `all`'s.
+void append_spheres(Particles& all, Particles& part) {
+  const std::size_t at = all.n_owned;
+  all.resize(at + part.n_owned);
+  all.n_owned = at + part.n_owned;
+  all.for_each_field([&](const FieldInfo& info, auto& dst) {
+    using V = std::decay_t<decltype(dst)>;
+    part.for_each_field([&](const FieldInfo& pinfo, auto& src) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(src)>, V>) {
+        if (pinfo.name == info.name)
+          std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(part.n_owned),
+                    dst.begin() + static_cast<std::ptrdiff_t>(at));
+      }
+    });
+  });
 }
 
 std::string joined(const std::vector<std::string>& items) {
@@ -256,6 +274,25 @@ void read_restart(const fs::path& step_dir, int rank, int ranks, const spec::Sce
     throw SnapshotError(file.string() + ": written for another scenario text or other --set overrides (hash " +
                         h.scenario_hash + ", this run " + scenario_hash(scenario) + ")");
   read_snapshot_state(file, state, at);
+  // Every rank takes the whole model, as a fresh run builds it, and the halo's first exchange
+  // keeps each rank's own cells; this rank's break log stays its own.
+  for (int r = 0; r < ranks; ++r) {
+    if (r == rank) continue;
+    const fs::path other = snapshot_rank_file(step_dir, r);
+    const SnapshotHeader oh = read_snapshot_header(other);
+    if (oh.ranks != ranks || oh.step != h.step || oh.scenario_hash != h.scenario_hash)
+      throw SnapshotError(other.string() + ": does not belong with " + file.filename().string() +
+                          " (other step, rank count or scenario)");
+    RestoredState part;
+    ResumePoint ignored;
+    read_snapshot_state(other, part, ignored);
+    append_spheres(state.particles, part.particles);
+    const BondStore& b = part.bonds;
+    for (std::size_t k = 0; k < b.size(); ++k)
+      state.bonds.append(b.a[k], b.b[k], b.section[k], b.state[k], b.broken[k] != 0, b.body[k]);
+    part.pair_history.for_each([&](const ContactKey& key, std::span<const double> v) { state.pair_history.store(key, v); });
+    part.wall_history.for_each([&](const ContactKey& key, std::span<const double> v) { state.wall_history.store(key, v); });
+  }
 }
 
 SnapshotWriter::SnapshotWriter(const spec::Scenario& scenario, fs::path run_dir, bool overwrite, bool quiet)

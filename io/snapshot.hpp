@@ -62,8 +62,10 @@ std::filesystem::path write_snapshot(const System& system, const spec::Scenario&
 /// Reads one rank file completely into `state` and the stage position into `at`.
 void read_snapshot_state(const std::filesystem::path& file, RestoredState& state, ResumePoint& at);
 
-/// Reads rank `rank`'s file of snapshot directory `step_dir` for a restart of `scenario` at
-/// `ranks` ranks: the rank count and scenario hash must match (errors name the file).
+/// Reads the snapshot directory `step_dir` for rank `rank` of a restart of `scenario` at `ranks`
+/// ranks: the rank count and scenario hash must match (errors name the file). The state holds
+/// every rank's spheres, bonds and histories (the halo keeps this rank's part) and this rank's
+/// break log.
 void read_restart(const std::filesystem::path& step_dir, int rank, int ranks, const spec::Scenario& scenario,
                   RestoredState& state, ResumePoint& at);
 

@@ -10,9 +10,11 @@
 #include "io/scenario_yaml.hpp"
 #include "io/snapshot.hpp"
 #include "io/snapshot_merge.hpp"
+#include "engine/system/system_state.hpp"
 
 #include <algorithm>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <stdexcept>
 
@@ -22,6 +24,7 @@ namespace {
 constexpr const char* usage_text =
     "usage:\n"
     "  ballast run SCENARIO.yaml [--set key.path=value]... [--output DIR] [--overwrite] [--quiet]\n"
+    "              [--restart RUN_DIR/snapshots/step_NNNNNNNNN]\n"
     "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
     "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast version\n"
@@ -29,6 +32,8 @@ constexpr const char* usage_text =
     "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
     "             --set walls.top.motion.velocity=[0,0,-0.01] (lists by index or by name)\n"
     "  --output   output directory (default: the scenario's output.directory)\n"
+    "  --restart  continue from a snapshot: same scenario, overrides and rank count as the run\n"
+    "             that wrote it; bit-identical to the uninterrupted run\n"
     "  --overwrite  replace the files of an earlier run in the output directory (merge: earlier\n"
     "             merged files)\n"
     "  merge      checks the per-rank snapshots of RUN_DIR/snapshots and writes one file per step\n"
@@ -42,6 +47,7 @@ struct Options {
   std::string scenario;
   std::vector<std::string> overrides;
   std::string output;
+  std::string restart;
   bool overwrite = false;
   bool quiet = false;
 };
@@ -58,6 +64,7 @@ Options parse_options(const std::vector<std::string>& args, bool allow_run_flags
     else if (a.rfind("--set=", 0) == 0) o.overrides.push_back(a.substr(6));
     else if (allow_run_flags && a == "--output") o.output = value("--output");
     else if (allow_run_flags && a == "--overwrite") o.overwrite = true;
+    else if (allow_run_flags && a == "--restart") o.restart = value("--restart");
     else if (allow_run_flags && a == "--quiet") o.quiet = true;
     else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
     else if (o.scenario.empty()) o.scenario = a;
@@ -109,6 +116,16 @@ int run_run(const std::vector<std::string>& args) {
   mpi::MpiHalo halo(MPI_COMM_WORLD, ds);
   system.set_halo(&halo);
   const std::string dir = o.output.empty() ? sc.output.directory : o.output;
+  if (!o.restart.empty()) {
+    // --overwrite would delete the snapshots being restarted from.
+    std::error_code ec;
+    const auto from = std::filesystem::weakly_canonical(o.restart, ec);
+    const auto out = std::filesystem::weakly_canonical(dir, ec);
+    const auto rel = from.lexically_relative(out);
+    if (!rel.empty() && rel.native().rfind("..", 0) != 0)
+      throw std::invalid_argument("--restart " + o.restart + " lies inside the output directory " + dir +
+                                  "; write the continued run elsewhere with --output DIR");
+  }
   // Checked on rank 0 and agreed by all: a refusal on rank 0 alone would leave the others waiting.
   std::string refused;
   if (world.rank() == 0) {
@@ -124,13 +141,31 @@ int run_run(const std::vector<std::string>& args) {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   runner.watch_stop_flag(&stop_signal);
-  runner.prepare();
   io::RunOutput output(sc, dir, o.quiet);
   io::SnapshotWriter snapshots(sc, dir, o.overwrite, o.quiet);
   io::ObserverFanOut observers;
   observers.add(output);
   observers.add(snapshots);
-  runner.run(observers);
+  if (o.restart.empty()) {
+    runner.prepare();
+    runner.run(observers);
+  } else {
+    RestoredState state;
+    ResumePoint at;
+    std::string failure;
+    try {
+      io::read_restart(o.restart, world.rank(), world.size(), sc, state, at);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    if (world.any(!failure.empty())) throw std::runtime_error(failure.empty() ? "restart failed on another rank" : failure);
+    system.restore(state);
+    if (world.rank() == 0 && !o.quiet)
+      std::printf("restart: from %s at step %lld, stage %zu ('%s') after %lld of its steps\n", o.restart.c_str(),
+                  static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),
+                  static_cast<long long>(at.progress.steps));
+    runner.resume(observers, at);
+  }
   // Communication per rank (collective), for the weak-scaling check and the summary.
   const auto& hs = halo.stats();
   const double steps = std::max<double>(1.0, static_cast<double>(system.step));

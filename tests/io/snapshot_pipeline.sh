@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End to end at 2 ranks: run the tiny bonded scenario with snapshots, merge, check the merged files
-# with the Python post-processing test, then check that merge refuses a missing rank file and a
-# rank file of another run, naming them, while still merging the intact steps.
+# with the Python post-processing test, restart from the first snapshot (bit-identical end state),
+# then check that merge refuses a missing rank file and a rank file of another run, naming them,
+# while still merging the intact steps.
 #   snapshot_pipeline.sh BALLAST_BINARY PYTHON SOURCE_DIR
 set -euo pipefail
 ballast=$1
@@ -22,6 +23,24 @@ for step in 000000200 000000400 000000600; do
 done
 "$ballast" merge "$scratch/run"
 BALLAST_RUN_DIR="$scratch/run" BALLAST_SOURCE_DIR="$source_dir" "$python" "$source_dir/tests/io/python/test_post.py"
+
+# Restart at 2 ranks from step 200: the continued run ends bit-identical to the uninterrupted one.
+"${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/restarted" --quiet \
+  --restart "$scratch/run/snapshots/step_000000200" >/dev/null
+"$ballast" merge "$scratch/restarted" >/dev/null
+"$python" - "$scratch/run/merged/step_000000600.h5" "$scratch/restarted/merged/step_000000600.h5" <<'PY'
+import sys, h5py, numpy as np
+a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
+for name in ("spheres/id", "spheres/position", "spheres/velocity", "spheres/angular_velocity", "bonds/broken", "breaks/step"):
+    if not np.array_equal(a[name][()], b[name][()]):
+        sys.exit(f"restart: {name} differs from the uninterrupted run")
+PY
+# Restarting into the run that holds the snapshot (which --overwrite would delete) is refused.
+if "$ballast" run "$scenario" --output "$scratch/run" --overwrite --restart "$scratch/run/snapshots/step_000000200" \
+     >/dev/null 2>"$scratch/err"; then
+  fail "a restart into its own run directory was accepted"
+fi
+grep -q "lies inside the output directory" "$scratch/err" || fail "unexpected refusal: $(cat "$scratch/err")"
 
 # A second run into the same directory without --overwrite is refused before it writes anything.
 if "${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/run" --quiet >/dev/null 2>"$scratch/err"; then
