@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # End to end at 2 ranks: run the tiny bonded scenario with snapshots, merge, check the merged files
 # with the Python post-processing test, restart from the first snapshot (bit-identical end state),
-# then check that merge refuses a missing rank file and a rank file of another run, naming them,
-# while still merging the intact steps.
+# then check that merge refuses a missing rank file, a rank file of another run and a short
+# dataset, naming each, and writes nothing for those steps.
 #   snapshot_pipeline.sh BALLAST_BINARY PYTHON SOURCE_DIR
 set -euo pipefail
 ballast=$1
@@ -48,16 +48,27 @@ if "${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/run" --quiet 
 fi
 grep -q "already holds a run" "$scratch/err" || fail "unexpected refusal: $(cat "$scratch/err")"
 
-# Broken steps: rank 1 missing at step 200, rank 1 of another scenario (other hash) at step 400.
+# Broken steps: rank 1 missing at step 200, rank 1 of another scenario (other hash) at step 400,
+# a short dataset at step 600. Nothing is merged and each fault is named.
 "${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/other" --quiet --set stages.1.steps=400 >/dev/null
 cp -r "$scratch/run/snapshots" "$scratch/broken-snapshots"
 mkdir -p "$scratch/broken" && mv "$scratch/broken-snapshots" "$scratch/broken/snapshots"
 rm "$scratch/broken/snapshots/step_000000200/rank_0001.h5"
 cp "$scratch/other/snapshots/step_000000400/rank_0001.h5" "$scratch/broken/snapshots/step_000000400/rank_0001.h5"
+# A dataset cut short at step 600 (rows no longer match the header's count).
+"$python" - "$scratch/broken/snapshots/step_000000600/rank_0000.h5" <<'PY'
+import sys, h5py
+with h5py.File(sys.argv[1], "r+") as f:
+    radius = f["spheres/radius"][()]
+    del f["spheres/radius"]
+    f["spheres/radius"] = radius[:-1]
+PY
 if "$ballast" merge "$scratch/broken" >"$scratch/out" 2>"$scratch/err"; then fail "merge accepted broken steps"; fi
+grep -q "step_000000600/rank_0000.h5: dataset /spheres/radius has .* rows, expected" "$scratch/err" ||
+  fail "short dataset not named: $(cat "$scratch/err")"
 grep -q "step_000000200/rank_0001.h5: missing" "$scratch/err" || fail "missing rank not named: $(cat "$scratch/err")"
 grep -q "step_000000400/rank_0001.h5: scenario hash" "$scratch/err" || fail "foreign rank not named: $(cat "$scratch/err")"
-grep -q "merged step 600" "$scratch/out" || fail "the intact step was not merged"
-[ ! -e "$scratch/broken/merged/step_000000200.h5" ] && [ ! -e "$scratch/broken/merged/step_000000400.h5" ] ||
-  fail "a partial merged file was written"
+for step in 000000200 000000400 000000600; do
+  [ ! -e "$scratch/broken/merged/step_$step.h5" ] || fail "a merged file was written for broken step $step"
+done
 echo "snapshot_pipeline: OK"
