@@ -21,6 +21,8 @@
 
 namespace ballast {
 
+struct RestoredState;  // engine/system/system_state.hpp
+
 /// Energy bookkeeping. Cumulative terms only grow; the rest are evaluated on demand.
 struct EnergyLedger {
   double slip = 0.0;           ///< dissipated by Coulomb slip, J
@@ -137,6 +139,11 @@ class System {
   [[nodiscard]] const Vec3& pair_shear(std::size_t k) const { return pair_shear_[k]; }
   /// Saves live contact history into `history` by key (used by snapshots and migration).
   void save_contact_history(ContactHistory& history) const;
+  /// Saves live wall-contact history (key: sphere ID, wall index, feature) into `history`.
+  void save_wall_contact_history(ContactHistory& history) const;  // system_state.cpp
+  /// Replaces the dynamic state by a snapshot's (restart) and rebuilds the neighbour list as the
+  /// original run did at that step; forces come from the snapshot. system_state.cpp.
+  void restore(const RestoredState& state);
 
  private:
   struct WallSlot {

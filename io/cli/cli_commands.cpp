@@ -8,9 +8,13 @@
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
+#include "io/snapshot.hpp"
+#include "io/snapshot_merge.hpp"
+#include "engine/system/system_state.hpp"
 
 #include <algorithm>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <stdexcept>
 
@@ -20,13 +24,20 @@ namespace {
 constexpr const char* usage_text =
     "usage:\n"
     "  ballast run SCENARIO.yaml [--set key.path=value]... [--output DIR] [--overwrite] [--quiet]\n"
+    "              [--restart RUN_DIR/snapshots/step_NNNNNNNNN]\n"
     "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
+    "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast version\n"
     "\n"
     "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
     "             --set walls.top.motion.velocity=[0,0,-0.01] (lists by index or by name)\n"
     "  --output   output directory (default: the scenario's output.directory)\n"
-    "  --overwrite  replace the files of an earlier run in the output directory\n";
+    "  --restart  continue from a snapshot: same scenario, overrides and rank count as the run\n"
+    "             that wrote it; bit-identical to the uninterrupted run\n"
+    "  --overwrite  replace the files of an earlier run in the output directory (merge: earlier\n"
+    "             merged files)\n"
+    "  merge      checks the per-rank snapshots of RUN_DIR/snapshots and writes one file per step\n"
+    "             (and an XDMF file for ParaView) to RUN_DIR/merged\n";
 
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int) { stop_signal = 1; }
@@ -36,6 +47,7 @@ struct Options {
   std::string scenario;
   std::vector<std::string> overrides;
   std::string output;
+  std::string restart;
   bool overwrite = false;
   bool quiet = false;
 };
@@ -52,6 +64,7 @@ Options parse_options(const std::vector<std::string>& args, bool allow_run_flags
     else if (a.rfind("--set=", 0) == 0) o.overrides.push_back(a.substr(6));
     else if (allow_run_flags && a == "--output") o.output = value("--output");
     else if (allow_run_flags && a == "--overwrite") o.overwrite = true;
+    else if (allow_run_flags && a == "--restart") o.restart = value("--restart");
     else if (allow_run_flags && a == "--quiet") o.quiet = true;
     else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
     else if (o.scenario.empty()) o.scenario = a;
@@ -103,15 +116,56 @@ int run_run(const std::vector<std::string>& args) {
   mpi::MpiHalo halo(MPI_COMM_WORLD, ds);
   system.set_halo(&halo);
   const std::string dir = o.output.empty() ? sc.output.directory : o.output;
-  if (world.rank() == 0) io::prepare_output_directory(dir, o.overwrite);
+  if (!o.restart.empty()) {
+    // --overwrite would delete the snapshots being restarted from.
+    std::error_code ec;
+    const auto from = std::filesystem::weakly_canonical(o.restart, ec);
+    const auto out = std::filesystem::weakly_canonical(dir, ec);
+    const auto rel = from.lexically_relative(out);
+    if (!rel.empty() && rel.native().rfind("..", 0) != 0)
+      throw std::invalid_argument("--restart " + o.restart + " lies inside the output directory " + dir +
+                                  "; write the continued run elsewhere with --output DIR");
+  }
+  // Checked on rank 0 and agreed by all: a refusal on rank 0 alone would leave the others waiting.
+  std::string refused;
+  if (world.rank() == 0) {
+    try {
+      io::prepare_output_directory(dir, o.overwrite);
+    } catch (const std::exception& e) {
+      refused = e.what();
+    }
+  }
+  if (world.any(!refused.empty())) throw std::runtime_error(world.rank() == 0 ? refused : "output directory refused by rank 0");
 
   ScenarioRunner runner(sc, system);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   runner.watch_stop_flag(&stop_signal);
-  runner.prepare();
   io::RunOutput output(sc, dir, o.quiet);
-  runner.run(output);
+  io::SnapshotWriter snapshots(sc, dir, o.overwrite, o.quiet);
+  io::ObserverFanOut observers;
+  observers.add(output);
+  observers.add(snapshots);
+  if (o.restart.empty()) {
+    runner.prepare();
+    runner.run(observers);
+  } else {
+    RestoredState state;
+    ResumePoint at;
+    std::string failure;
+    try {
+      io::read_restart(o.restart, world.rank(), world.size(), sc, state, at);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    if (world.any(!failure.empty())) throw std::runtime_error(failure.empty() ? "restart failed on another rank" : failure);
+    system.restore(state);
+    if (world.rank() == 0 && !o.quiet)
+      std::printf("restart: from %s at step %lld, stage %zu ('%s') after %lld of its steps\n", o.restart.c_str(),
+                  static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),
+                  static_cast<long long>(at.progress.steps));
+    runner.resume(observers, at);
+  }
   // Communication per rank (collective), for the weak-scaling check and the summary.
   const auto& hs = halo.stats();
   const double steps = std::max<double>(1.0, static_cast<double>(system.step));
@@ -133,6 +187,29 @@ int run_run(const std::vector<std::string>& args) {
   return 0;
 }
 
+/// `ballast merge RUN_DIR`: serial, on rank 0 only (the other ranks of an mpirun have nothing to do).
+int run_merge(const std::vector<std::string>& args) {
+  std::string dir;
+  bool overwrite = false;
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    if (args[k] == "--overwrite") overwrite = true;
+    else if (!args[k].empty() && args[k][0] == '-') throw std::invalid_argument("unknown option '" + args[k] + "'\n" + usage_text);
+    else if (dir.empty()) dir = args[k];
+    else throw std::invalid_argument("more than one run directory given");
+  }
+  if (dir.empty()) throw std::invalid_argument(std::string("no run directory given\n") + usage_text);
+  const mpi::MpiReducer world;
+  if (world.rank() != 0) return 0;
+  const io::MergeReport report = io::merge_run(dir, overwrite);
+  for (const auto& m : report.merged)
+    std::printf("merged step %lld: %d rank file(s), %lld spheres, %lld bonds, %lld break events -> %s (+ %s)\n",
+                static_cast<long long>(m.step), m.ranks, static_cast<long long>(m.spheres),
+                static_cast<long long>(m.bonds), static_cast<long long>(m.breaks), m.h5.c_str(),
+                m.xdmf.filename().c_str());
+  for (const auto& p : report.problems) std::fprintf(stderr, "ballast merge: %s\n", p.c_str());
+  return report.problems.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args) {
@@ -147,6 +224,7 @@ int dispatch(const std::vector<std::string>& args) {
   try {
     if (args[0] == "run") return run_run(args);
     if (args[0] == "check") return run_check(args);
+    if (args[0] == "merge") return run_merge(args);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "ballast: %s\n", e.what());
     return 2;
