@@ -1,18 +1,22 @@
 #include "io/input_error.hpp"
 
+#include <string_view>
+
 namespace ballast::io {
 namespace {
 
 std::string format_message(const std::string& file, const std::string& key, int line, int column,
                            const std::string& problem) {
-  std::string msg = file.empty() ? std::string("<input>") : file;
+  // Built by appending: GCC 12 reports a false -Wrestrict on operator+ chains here.
+  std::string msg;
+  msg.append(file.empty() ? std::string_view("<input>") : std::string_view(file));
   if (line > 0) {
-    msg += ":" + std::to_string(line);
-    if (column > 0) msg += ":" + std::to_string(column);
+    msg.append(":").append(std::to_string(line));
+    if (column > 0) msg.append(":").append(std::to_string(column));
   }
-  msg += ": ";
-  if (!key.empty()) msg += "key '" + key + "': ";
-  msg += problem;
+  msg.append(": ");
+  if (!key.empty()) msg.append("key '").append(key).append("': ");
+  msg.append(problem);
   return msg;
 }
 
