@@ -7,11 +7,10 @@ usage() {
   cat <<'USAGE'
 Usage: bench/chute/run.sh [--np N] [--repeat R] [--steps S] [BALLAST_BINARY]
   BALLAST_BINARY  default build/io/cli/ballast
-  --np N          MPI ranks for LAMMPS (default 1). ballast runs on N ranks through mpirun only
-                  when BALLAST_MPI=1 is set (it does not decompose yet); otherwise on 1 rank.
+  --np N          MPI ranks for both codes (default 1).
   --repeat R      runs per code, the best is reported (default 3)
   --steps S       time steps (default 5000, as in bench/chute/chute.yaml)
-Environment: MPIRUN (default mpirun), BALLAST_MPI, and those of run_peers.sh (LMP, BALLAST_SHARED).
+Environment: MPIRUN (default mpirun), and those of run_peers.sh (LMP, BALLAST_SHARED).
 USAGE
 }
 
@@ -45,12 +44,10 @@ done
 
 ballast_np=1
 launcher=()
-if [[ $np -gt 1 && ${BALLAST_MPI:-0} == 1 ]]; then
+if [[ $np -gt 1 ]]; then
   ballast_np=$np
   launcher=("$mpirun_exe" -np "$np")
   [[ $(id -u) -eq 0 ]] && launcher+=(--allow-run-as-root --oversubscribe)
-elif [[ $np -gt 1 ]]; then
-  echo "run.sh: note: ballast runs on 1 rank (set BALLAST_MPI=1 once it decomposes)" >&2
 fi
 
 out_dir=$(mktemp -d "${TMPDIR:-/tmp}/ballast_chute.XXXXXX")
