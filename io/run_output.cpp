@@ -68,8 +68,7 @@ TimeSeriesWriter::~TimeSeriesWriter() {
 }
 
 void TimeSeriesWriter::write(const System& system, const StageProgress& progress, const SystemStats& s,
-                             double ratio) {
-  const EnergyLedger& e = system.energy;
+                             const EnergyLedger& e, double ratio) {
   std::fprintf(out_, "%lld,%.10g,%s,%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%lld,%lld,%lld,%lld,%lld,%.6g",
                static_cast<long long>(system.step), system.time,
                progress.stage ? progress.stage->name.c_str() : "", system.settings.dt, s.kinetic, s.potential,
@@ -142,9 +141,14 @@ void RunOutput::stage_started(const System& system, const StageProgress& progres
 void RunOutput::write_row(const System& system, const StageProgress& progress) {
   const SystemStats stats = system.stats();
   const double ratio = system.solve_ratio();
+  // The ledger is accumulated per rank: the row reports its sum.
+  double ledger[5] = {system.energy.slip, system.energy.dashpot, system.energy.local_damping, system.energy.wall_work,
+                      system.energy.bond_released};
+  system.reducer().sum(std::span<double>(ledger, 5));
+  const EnergyLedger energy{ledger[0], ledger[1], ledger[2], ledger[3], ledger[4]};
   write_breaks(system);
   if (!root_) return;
-  series_->write(system, progress, stats, ratio);
+  series_->write(system, progress, stats, energy, ratio);
 }
 
 void RunOutput::write_breaks(const System& system) {

@@ -22,7 +22,8 @@ class TimeSeriesWriter {
   ~TimeSeriesWriter();
   TimeSeriesWriter(const TimeSeriesWriter&) = delete;
   TimeSeriesWriter& operator=(const TimeSeriesWriter&) = delete;
-  void write(const System& system, const StageProgress& progress, const SystemStats& stats, double ratio);
+  void write(const System& system, const StageProgress& progress, const SystemStats& stats, const EnergyLedger& e,
+             double ratio);
 
  private:
   std::FILE* out_ = nullptr;

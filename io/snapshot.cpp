@@ -256,43 +256,74 @@ void read_snapshot_state(const fs::path& file, RestoredState& state, ResumePoint
   }
 }
 
+namespace {
+
+void add_ledger(EnergyLedger& into, const EnergyLedger& e) {
+  into.slip += e.slip;
+  into.dashpot += e.dashpot;
+  into.local_damping += e.local_damping;
+  into.wall_work += e.wall_work;
+  into.bond_released += e.bond_released;
+}
+
+}  // namespace
+
 void read_restart(const fs::path& step_dir, int rank, int ranks, const spec::Scenario& scenario,
                   RestoredState& state, ResumePoint& at) {
-  const fs::path file = snapshot_rank_file(step_dir, rank);
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) {
+  auto require_file = [&](const fs::path& file) {
+    std::error_code ec;
+    if (fs::is_regular_file(file, ec)) return;
     const bool tmp = fs::exists(file.string() + ".tmp", ec);
     throw SnapshotError(file.string() + (tmp ? ": missing (only its .tmp: the write was interrupted)" : ": missing") +
-                        "; a restart needs one file per rank of the run that wrote it");
-  }
-  const SnapshotHeader h = read_snapshot_header(file);
-  if (h.ranks != ranks)
-    throw SnapshotError(file.string() + ": written by " + std::to_string(h.ranks) + " rank(s); restart with mpirun -np " +
-                        std::to_string(h.ranks) + " (this run has " + std::to_string(ranks) + ")");
-  if (h.rank != rank) throw SnapshotError(file.string() + ": holds rank " + std::to_string(h.rank));
-  if (h.scenario_hash != scenario_hash(scenario))
-    throw SnapshotError(file.string() + ": written for another scenario text or other --set overrides (hash " +
-                        h.scenario_hash + ", this run " + scenario_hash(scenario) + ")");
-  read_snapshot_state(file, state, at);
-  // Every rank takes the whole model, as a fresh run builds it, and the halo's first exchange
-  // keeps each rank's own cells; this rank's break log stays its own.
-  for (int r = 0; r < ranks; ++r) {
-    if (r == rank) continue;
-    const fs::path other = snapshot_rank_file(step_dir, r);
-    const SnapshotHeader oh = read_snapshot_header(other);
-    if (oh.ranks != ranks || oh.step != h.step || oh.scenario_hash != h.scenario_hash)
-      throw SnapshotError(other.string() + ": does not belong with " + file.filename().string() +
-                          " (other step, rank count or scenario)");
+                        "; a restart needs every rank file of the run that wrote it");
+  };
+  const fs::path first = snapshot_rank_file(step_dir, 0);
+  require_file(first);
+  const SnapshotHeader h0 = read_snapshot_header(first);
+  if (h0.scenario_hash != scenario_hash(scenario))
+    throw SnapshotError(first.string() + ": written for another scenario text or other --set overrides (hash " +
+                        h0.scenario_hash + ", this run " + scenario_hash(scenario) + ")");
+  const int writers = h0.ranks;
+  // At the writer's rank count each rank reads its own file first, so spheres keep their order
+  // and the continuation is bit-identical. At another rank count every rank takes the whole
+  // model; the halo's first exchange keeps each rank's own cells (results then agree within the
+  // 1-vs-N tolerance). Break logs and energy ledgers are per rank: at another rank count, old
+  // rank r's log goes to new rank r mod ranks and the summed ledger to new rank 0.
+  const bool same_count = writers == ranks;
+  std::vector<int> order;
+  if (same_count) order.push_back(rank);
+  for (int r = 0; r < writers; ++r)
+    if (!same_count || r != rank) order.push_back(r);
+  EnergyLedger total;
+  bool base = true;
+  for (int r : order) {
+    const fs::path file = snapshot_rank_file(step_dir, r);
+    require_file(file);
+    const SnapshotHeader h = read_snapshot_header(file);
+    if (h.ranks != writers || h.step != h0.step || h.scenario_hash != h0.scenario_hash || h.rank != r)
+      throw SnapshotError(file.string() + ": does not belong with " + first.filename().string() +
+                          " (other step, rank count, rank or scenario)");
+    const bool my_log = same_count ? r == rank : r % ranks == rank;
+    if (base) {
+      read_snapshot_state(file, state, at);
+      add_ledger(total, state.energy);
+      if (!my_log) state.bonds.breaks.clear();
+      base = false;
+      continue;
+    }
     RestoredState part;
     ResumePoint ignored;
-    read_snapshot_state(other, part, ignored);
+    read_snapshot_state(file, part, ignored);
+    add_ledger(total, part.energy);
     append_spheres(state.particles, part.particles);
     const BondStore& b = part.bonds;
     for (std::size_t k = 0; k < b.size(); ++k)
       state.bonds.append(b.a[k], b.b[k], b.section[k], b.state[k], b.broken[k] != 0, b.body[k]);
+    if (my_log) state.bonds.breaks.insert(state.bonds.breaks.end(), b.breaks.begin(), b.breaks.end());
     part.pair_history.for_each([&](const ContactKey& key, std::span<const double> v) { state.pair_history.store(key, v); });
     part.wall_history.for_each([&](const ContactKey& key, std::span<const double> v) { state.wall_history.store(key, v); });
   }
+  if (!same_count) state.energy = rank == 0 ? total : EnergyLedger{};
 }
 
 SnapshotWriter::SnapshotWriter(const spec::Scenario& scenario, fs::path run_dir, bool overwrite, bool quiet)
@@ -344,6 +375,16 @@ void SnapshotWriter::write(const System& system, const StageProgress& progress) 
   bytes_ += static_cast<double>(fs::file_size(file, ec));
   ++written_;
   last_step_ = system.step;
+}
+
+void SnapshotWriter::run_interrupted(const System& system, const StageProgress& progress) {
+  if (scenario_.output.snapshot_every <= 0 || system.step == last_step_) return;
+  write(system, progress);
+  if (system.reducer().rank() == 0 && !quiet_) {
+    std::printf("snapshot: stopped at step %lld, state written to %s\n", static_cast<long long>(system.step),
+                snapshot_step_dir(run_dir_, system.step).c_str());
+    std::fflush(stdout);
+  }
 }
 
 void SnapshotWriter::run_finished(const System& system) {

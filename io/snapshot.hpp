@@ -80,6 +80,8 @@ class SnapshotWriter final : public RunObserver {
   SnapshotWriter(const spec::Scenario& scenario, std::filesystem::path run_dir, bool overwrite, bool quiet);
   void run_started(const System& system) override;
   void step_done(const System& system, const StageProgress& progress) override;
+  /// A signal stopped the run: the last completed step is written, so it can be continued.
+  void run_interrupted(const System& system, const StageProgress& progress) override;
   void run_finished(const System& system) override;
 
   /// Snapshots written by this rank, and the wall-clock seconds this rank spent on them.
@@ -114,6 +116,9 @@ class ObserverFanOut final : public RunObserver {
   }
   void stage_finished(const System& s, const StageProgress& p, bool met) override {
     for (auto* o : observers_) o->stage_finished(s, p, met);
+  }
+  void run_interrupted(const System& s, const StageProgress& p) override {
+    for (auto* o : observers_) o->run_interrupted(s, p);
   }
   void run_finished(const System& s) override {
     for (auto* o : observers_) o->run_finished(s);

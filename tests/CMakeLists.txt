@@ -75,7 +75,12 @@ if(ballast_post_python)
   add_test(NAME io.snapshot_pipeline
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/snapshot_pipeline.sh $<TARGET_FILE:ballast> ${ballast_post_python}
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties(io.snapshot_pipeline PROPERTIES LABELS "mpi;unit" TIMEOUT 300 PROCESSORS 2)
+  set_tests_properties(io.snapshot_pipeline PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
+  # Restart on another rank count, after SIGKILL and after SIGTERM (process-level faults).
+  add_test(NAME io.restart_faults
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/restart_faults.sh $<TARGET_FILE:ballast> ${ballast_post_python}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(io.restart_faults PROPERTIES LABELS "mpi;slow" TIMEOUT 600 PROCESSORS 2 RUN_SERIAL TRUE)
 else()
   message(WARNING "no python3 with h5py, numpy and matplotlib: io.snapshot_pipeline is not built "
                   "(apt-get install python3-h5py python3-numpy python3-matplotlib)")

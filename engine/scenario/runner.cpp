@@ -138,6 +138,7 @@ void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, co
       prog.fraction = std::min(fraction, 1.0);
       observer.step_done(system_, prog);
     }
+    if (stop_requested_) observer.run_interrupted(system_, prog);
     observer.stage_finished(system_, prog, met);
   }
   observer.run_finished(system_);

@@ -36,6 +36,8 @@ class RunObserver {
   virtual void step_done(const System& /*system*/, const StageProgress& /*progress*/) {}
   virtual void stage_finished(const System& /*system*/, const StageProgress& /*progress*/,
                               bool /*criterion_met*/) {}
+  /// The run is stopping early on request (a signal), after a completed step.
+  virtual void run_interrupted(const System& /*system*/, const StageProgress& /*progress*/) {}
   virtual void run_finished(const System& /*system*/) {}
 };
 

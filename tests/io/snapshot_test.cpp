@@ -208,11 +208,22 @@ TEST_F(SnapshotTest, RestartContinuesBitIdentically) {
   EXPECT_GT(system.bonds.broken_total(), 0U);
 }
 
-TEST_F(SnapshotTest, RestartRefusesOtherRankCountOrScenario) {
+TEST_F(SnapshotTest, RestartOnAnotherRankCountTakesTheWholeModelAndRefusesOtherScenarios) {
   const spec::Scenario sc = run(50, 50);
   RestoredState state;
   ResumePoint at;
-  EXPECT_THROW(read_restart(snapshot_step_dir(dir_, 50), 0, 2, sc, state, at), SnapshotError);
+  read_restart(snapshot_step_dir(dir_, 50), 0, 1, sc, state, at);
+  // Rank 1 of a 2-rank restart of this 1-rank snapshot: every sphere and bond (the halo keeps
+  // its own part later), but neither the break log nor the energy ledger of old rank 0.
+  RestoredState second;
+  ResumePoint at2;
+  read_restart(snapshot_step_dir(dir_, 50), 1, 2, sc, second, at2);
+  EXPECT_EQ(second.particles.n_owned, state.particles.n_owned);
+  EXPECT_EQ(second.bonds.size(), state.bonds.size());
+  EXPECT_TRUE(second.bonds.breaks.empty());
+  EXPECT_EQ(second.energy.dashpot, 0.0);
+  EXPECT_EQ(at2.progress.index, at.progress.index);
+  EXPECT_EQ(at2.progress.steps, at.progress.steps);
   const spec::Scenario other = load_scenario(tiny, {"stages.1.steps=7"});
   try {
     read_restart(snapshot_step_dir(dir_, 50), 0, 1, other, state, at);
