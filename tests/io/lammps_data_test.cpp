@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 const std::string chute_file = std::string(BALLAST_SHARED_DIR) + "/bench/chute/data.chute32k";
 
 TEST(LammpsDataChute, ReadsCountsBoxAndAtoms) {
-  if (!fs::exists(chute_file)) GTEST_SKIP() << "shared benchmark file missing: " << chute_file;
+  ASSERT_TRUE(fs::exists(chute_file)) << "shared benchmark file missing: " << chute_file;
   const auto start = std::chrono::steady_clock::now();
   const LammpsData data = read_lammps_data(chute_file);
   const double seconds =
