@@ -167,9 +167,13 @@ void MpiHalo::migrate(Particles& p, OwnedState& owned) {
   const auto nranks = static_cast<std::size_t>(size_);
   for (auto& b : send_) b.clear();
   // Spheres that leave, with their destination; `leaving` maps their ID to a slot in dest_of.
-  std::vector<int> dest_of;
-  std::vector<std::int64_t> counts(nranks, 0);
-  std::vector<std::uint8_t> stays(p.n_owned, 1);
+  // Scratch kept between exchanges so a rebuild does not allocate once it has grown.
+  std::vector<int>& dest_of = dest_of_;
+  std::vector<std::int64_t>& counts = counts_;
+  std::vector<std::uint8_t>& stays = stays_;
+  dest_of.clear();
+  counts.assign(nranks, 0);
+  stays.assign(p.n_owned, 1);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     const int r = partition_.rank_of(p.x[i]);
     if (r == rank_) continue;
@@ -177,7 +181,7 @@ void MpiHalo::migrate(Particles& p, OwnedState& owned) {
     dest_of.push_back(r);
     ++counts[static_cast<std::size_t>(r)];
   }
-  IdMap leaving;
+  IdMap& leaving = leaving_;
   leaving.reset(dest_of.size());
   for (std::size_t i = 0, slot = 0; i < p.n_owned; ++i)
     if (!stays[i]) leaving.insert(p.id[i], static_cast<std::int64_t>(slot++));
@@ -190,7 +194,8 @@ void MpiHalo::migrate(Particles& p, OwnedState& owned) {
   pack_history(owned.pair_history, leaving, size_, send_, counts, dest_of);
   pack_history(owned.wall_history, leaving, size_, send_, counts, dest_of);
   BondStore& bonds = owned.bonds;
-  std::vector<std::uint8_t> keep(bonds.size(), 1);
+  std::vector<std::uint8_t>& keep = keep_;
+  keep.assign(bonds.size(), 1);
   std::fill(counts.begin(), counts.end(), 0);
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     const std::int64_t slot = leaving.find(bonds.a[k]);
@@ -249,8 +254,9 @@ void MpiHalo::migrate(Particles& p, OwnedState& owned) {
 
 void MpiHalo::build_ghosts(Particles& p, const Domain& domain) {
   const auto nranks = static_cast<std::size_t>(size_);
-  sends_.clear();
-  std::vector<std::vector<Ghost>> by_rank(nranks);
+  std::vector<std::vector<Ghost>>& by_rank = by_rank_;
+  by_rank.resize(nranks);
+  for (auto& list : by_rank) list.clear();
   const auto dims = partition_.dims();
   const Vec3 len = domain.length();
   struct Target {
@@ -295,17 +301,23 @@ void MpiHalo::build_ghosts(Particles& p, const Domain& domain) {
   }
   // Ghost-build message: count, then per ghost its shift and every field.
   for (auto& b : send_) b.clear();
+  // Plans are overwritten in place (assign keeps their capacity) rather than rebuilt.
+  std::size_t plans = 0;
   for (std::size_t r = 0; r < nranks; ++r) {
     if (by_rank[r].empty()) continue;
-    sends_.push_back(SendPlan{static_cast<int>(r), std::move(by_rank[r])});
+    if (plans == sends_.size()) sends_.emplace_back();
+    SendPlan& plan = sends_[plans++];
+    plan.rank = static_cast<int>(r);
+    plan.ghosts.assign(by_rank[r].begin(), by_rank[r].end());
     if (static_cast<int>(r) == rank_) continue;
     ByteBuffer& b = send_[r];
-    b.put(static_cast<std::int64_t>(sends_.back().ghosts.size()));
-    for (const Ghost& g : sends_.back().ghosts) {
+    b.put(static_cast<std::int64_t>(plan.ghosts.size()));
+    for (const Ghost& g : plan.ghosts) {
       b.put(g.shift);
       pack_sphere(p, g.source, b);
     }
   }
+  sends_.resize(plans);
   stats_.exchange_bytes += all_to_all(tag_ghost_build);
 
   // Append ghosts in rank order; this rank's periodic self-images sit at its own position.
@@ -445,11 +457,17 @@ void MpiHalo::reverse_sum(std::span<double> values, std::size_t width) {
 
 std::int64_t MpiHalo::all_to_all(int tag) {
   const auto nranks = static_cast<std::size_t>(size_);
-  std::vector<std::int64_t> out_sizes(nranks), in_sizes(nranks);
+  std::vector<std::int64_t>& out_sizes = out_sizes_;
+  std::vector<std::int64_t>& in_sizes = in_sizes_;
+  out_sizes.assign(nranks, 0);
+  in_sizes.assign(nranks, 0);
   for (std::size_t r = 0; r < nranks; ++r) out_sizes[r] = static_cast<std::int64_t>(send_[r].size());
   out_sizes[static_cast<std::size_t>(rank_)] = 0;
   MPI_Alltoall(out_sizes.data(), 1, MPI_INT64_T, in_sizes.data(), 1, MPI_INT64_T, comm_);
-  std::vector<int> to, from;
+  std::vector<int>& to = to_;
+  std::vector<int>& from = from_;
+  to.clear();
+  from.clear();
   for (std::size_t r = 0; r < nranks; ++r) {
     if (out_sizes[r] > 0) to.push_back(static_cast<int>(r));
     recv_[r].resize(static_cast<std::size_t>(in_sizes[r]));

@@ -11,6 +11,7 @@
 #include "decomposition/byte_buffer.hpp"
 #include "decomposition/mpi_reducer.hpp"
 #include "decomposition/partition.hpp"
+#include "engine/core/id_map.hpp"
 #include "engine/core/particles.hpp"
 
 #include <mpi.h>
@@ -99,6 +100,12 @@ class MpiHalo final : public Halo {
   std::vector<int> send_ranks_, recv_ranks_;  ///< remote ranks of the plans
   std::vector<ByteBuffer> send_, recv_;       ///< one per rank
   std::vector<MPI_Request> requests_;
+  // Scratch of exchange(), kept so rebuilds stop allocating once grown.
+  std::vector<int> dest_of_, to_, from_;
+  std::vector<std::int64_t> counts_, out_sizes_, in_sizes_;
+  std::vector<std::uint8_t> stays_, keep_;
+  IdMap leaving_;
+  std::vector<std::vector<Ghost>> by_rank_;
 };
 
 }  // namespace ballast::mpi
