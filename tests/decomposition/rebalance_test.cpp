@@ -11,6 +11,7 @@
 #include "engine/scenario/builder.hpp"
 #include "tests/decomposition/gather.hpp"
 #include "tests/decomposition/mpi_expect.hpp"
+#include "tests/decomposition/open_box.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,44 +34,18 @@ int world_size() {
   return n;
 }
 
-spec::Wall plane(const std::string& name, const Vec3& point, const Vec3& normal) {
-  spec::Wall w;
-  w.name = name;
-  w.material = "steel";
-  w.geometry = spec::PlaneGeometry{point, normal};
-  return w;
-}
-
 spec::Scenario scenario(std::int64_t count) {
-  spec::Scenario sc;
-  sc.seed = 7;
-  sc.materials = {spec::Material{"rock", 2600.0}, spec::Material{"steel", 0.0}};
-  spec::Contact c;
-  c.material_a = c.material_b = "rock";
-  c.kn = 5e4;
-  c.ks = 2.5e4;
-  c.friction = 0.5;
-  c.damping_normal = 0.5;
-  spec::Contact cw = c;
-  cw.material_b = "steel";
-  sc.contacts = {c, cw};
-  const Vec3 lo(0.0, 0.0, 0.0), hi(width, width, height);
-  spec::RandomSource rs;
-  rs.lo = lo;
-  rs.hi = hi;
-  rs.radius_min = r_min;
-  rs.radius_max = r_max;
-  rs.count = count;
-  spec::ParticleSource src;
-  src.material = "rock";
-  src.kind = rs;
-  sc.particles = {src};
-  sc.walls = {plane("floor", lo, Vec3::UnitZ()), plane("x0", lo, Vec3::UnitX()), plane("x1", hi, -Vec3::UnitX()),
-              plane("y0", lo, Vec3::UnitY()), plane("y1", hi, -Vec3::UnitY())};
-  sc.domain_lo = lo;
-  sc.domain_hi = hi;
-  sc.gravity = Vec3(0.0, 0.0, -20.0);
-  return sc;
+  testing::OpenBox box;
+  box.seed = 7;
+  box.hi = Vec3(width, width, height);
+  box.r_min = r_min;
+  box.r_max = r_max;
+  box.count = count;
+  box.kn = 5e4;
+  box.ks = 2.5e4;
+  box.damping_normal = 0.5;
+  box.gravity = 20.0;
+  return testing::open_box_scenario(box);
 }
 
 struct Outcome {

@@ -15,6 +15,7 @@
 #include "engine/scenario/builder.hpp"
 #include "tests/decomposition/gather.hpp"
 #include "tests/decomposition/mpi_expect.hpp"
+#include "tests/decomposition/open_box.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,45 +35,18 @@ constexpr std::int64_t compare_steps = 2000;
 constexpr std::int64_t settle_steps = 2000;
 constexpr double position_tolerance = 1e-6 * 2.0 * r_max;
 
-spec::Wall plane(const std::string& name, const Vec3& point, const Vec3& normal) {
-  spec::Wall w;
-  w.name = name;
-  w.material = "steel";
-  w.geometry = spec::PlaneGeometry{point, normal};
-  return w;
-}
-
 spec::Scenario scenario(bool overlapping = false) {
-  spec::Scenario sc;
-  sc.seed = 42;
-  sc.materials = {spec::Material{"rock", 2600.0}, spec::Material{"steel", 0.0}};
-  spec::Contact c;
-  c.material_a = c.material_b = "rock";
-  c.kn = 1e4;
-  c.ks = 5e3;
-  c.friction = 0.5;
-  c.damping_normal = 0.3;
-  spec::Contact cw = c;
-  cw.material_b = "steel";
-  sc.contacts = {c, cw};
-  const Vec3 lo(0.0, 0.0, 0.0), hi(0.2, 0.1, 0.14);
-  spec::RandomSource rs;
-  rs.lo = lo;
-  rs.hi = hi;
-  rs.radius_min = r_min;
-  rs.radius_max = r_max;
-  rs.count = sphere_count;
-  rs.allow_overlap = overlapping;
-  spec::ParticleSource src;
-  src.material = "rock";
-  src.kind = rs;
-  sc.particles = {src};
-  sc.walls = {plane("floor", lo, Vec3::UnitZ()), plane("x0", lo, Vec3::UnitX()), plane("x1", hi, -Vec3::UnitX()),
-              plane("y0", lo, Vec3::UnitY()), plane("y1", hi, -Vec3::UnitY())};
-  sc.domain_lo = lo;
-  sc.domain_hi = hi;
-  sc.gravity = Vec3(0.0, 0.0, -9.81);
-  return sc;
+  testing::OpenBox box;
+  box.seed = 42;
+  box.hi = Vec3(0.2, 0.1, 0.14);
+  box.r_min = r_min;
+  box.r_max = r_max;
+  box.count = sphere_count;
+  box.overlapping = overlapping;
+  box.kn = 1e4;
+  box.ks = 5e3;
+  box.damping_normal = 0.3;
+  return testing::open_box_scenario(box);
 }
 
 /// Runs the packing and returns the owned spheres of all ranks after `steps`, by ID.
