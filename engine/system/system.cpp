@@ -128,21 +128,18 @@ void System::save_contact_history(ContactHistory& history) const {
 void System::rebuild() {
   // 1. Keep the history of touching contacts by global key.
   save_contact_history(saved_contacts_);
-  saved_wall_contacts_.clear();
-  for (const auto& c : wall_candidates_) {
-    for (const auto& s : c.slots) {
-      if (!s.used) continue;
-      const double values[3] = {s.shear[0], s.shear[1], s.shear[2]};
-      saved_wall_contacts_.store(ContactKey{particles.id[c.sphere], c.wall, s.feature}, values);
-    }
-  }
+  save_wall_contact_history(saved_wall_contacts_);
+  const bool sort = settings.sort_every > 0 && rebuilds_ % static_cast<std::int64_t>(settings.sort_every) == 0;
+  rebuild_from_saved(sort);
+}
 
+void System::rebuild_from_saved(bool sort) {
   // 2. Work per owned sphere (1 + its listed pairs + its bonds) for the load balancer, from the
-  //    list that is about to be replaced. Then reorder owned spheres for memory locality now and
-  //    then, migrate and build ghosts.
+  //    list that is about to be replaced. Then reorder owned spheres for memory locality if
+  //    asked, migrate and build ghosts.
   measure_work();
   particles.drop_ghosts();
-  if (settings.sort_every > 0 && rebuilds_ % static_cast<std::int64_t>(settings.sort_every) == 0) {
+  if (sort) {
     neighbors_.cell_order(particles, settings.skin, order_);
     particles.permute_owned(order_, sort_scratch_);
     work_scratch_.resize(work_.size());

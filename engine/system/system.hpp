@@ -166,6 +166,8 @@ class System {
   };
 
   void rebuild();
+  /// Migration, ghosts and a new list from the saved histories (steps 2-3 of rebuild()).
+  void rebuild_from_saved(bool sort);
   [[nodiscard]] bool rebuild_needed() const;
   /// Forces at the current positions; `dt` is the step over which the incremental laws (shear
   /// springs, bonds) advance their history: settings.dt in advance(), 0 in initialize().

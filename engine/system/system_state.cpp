@@ -52,23 +52,10 @@ void System::restore(const RestoredState& s) {
   energy = s.energy;
 
   // The rebuild the original run did at this step (snapshots follow a forced rebuild), from the
-  // restored histories instead of a live list; mirrors System::rebuild() steps 2 and 3. No cell
-  // sort: the file holds the spheres in the order that rebuild left them.
+  // restored histories instead of a live list. No cell sort: the file holds the spheres in the
+  // order that rebuild left them.
   rebuilds_ = s.rebuilds - 1;
-  measure_work();
-  OwnedState owned{saved_contacts_, saved_wall_contacts_, bonds, work_};
-  halo_->exchange(particles, domain, ghost_cutoff(), owned);
-  neighbors_.build(particles, settings.skin);
-  restore_history();
-  map_ids();
-  contact_inv_mass_.resize(particles.size());
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    contact_inv_mass_[i] = (particles.fixity[i] & fix_translation) == fix_translation ? 0.0 : particles.inv_mass[i];
-  find_wall_candidates();
-  x_at_rebuild_.assign(particles.x.begin(), particles.x.begin() + static_cast<std::ptrdiff_t>(particles.n_owned));
-  for (auto& wall : walls) wall.mark_rebuild();
-  ++rebuilds_;
-  rebuild_requested_ = false;
+  rebuild_from_saved(false);
   prepared_ = true;
   initialized_ = true;  // forces and torques are the snapshot's, no force pass
 }
