@@ -1,0 +1,329 @@
+#include "engine/generate/cluster_template.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace ballast {
+namespace {
+
+// Evenly spread unit vectors (Fibonacci spiral): a fixed quadrature, so results are deterministic.
+std::vector<Vec3> fibonacci_directions(int n) {
+  std::vector<Vec3> d;
+  d.reserve(static_cast<std::size_t>(n));
+  const double golden = pi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / n;
+    const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double phi = golden * i;
+    d.emplace_back(s * std::cos(phi), s * std::sin(phi), z);
+  }
+  return d;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// A point of the exposed surface of the union: position, outward normal, area weight.
+struct SurfacePoint {
+  Vec3 x;
+  Vec3 n;
+  double w;
+};
+
+std::vector<SurfacePoint> exposed_surface(const std::vector<SphereSeed>& s, int points_per_sphere) {
+  const auto dirs = fibonacci_directions(points_per_sphere);
+  std::vector<SurfacePoint> out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double w = 4.0 * pi * s[i].radius * s[i].radius / points_per_sphere;
+    for (const Vec3& u : dirs) {
+      const Vec3 p = s[i].x + s[i].radius * u;
+      bool buried = false;
+      for (std::size_t j = 0; j < s.size() && !buried; ++j)
+        if (j != i && (p - s[j].x).squaredNorm() < s[j].radius * s[j].radius) buried = true;
+      if (!buried) out.push_back({p, u, w});
+    }
+  }
+  return out;
+}
+
+// Outermost distance from o along unit u to the union's surface; negative if the ray misses.
+double outer_radius(const std::vector<SphereSeed>& s, const Vec3& o, const Vec3& u) {
+  double best = -1.0;
+  for (const auto& b : s) {
+    const Vec3 oc = b.x - o;
+    const double proj = u.dot(oc);
+    const double disc = proj * proj - (oc.squaredNorm() - b.radius * b.radius);
+    if (disc >= 0.0) best = std::max(best, proj + std::sqrt(disc));
+  }
+  return best;
+}
+
+}  // namespace
+
+ClusterTemplate read_template_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cluster template: cannot open " + path);
+  ClusterTemplate t;
+  t.name = std::filesystem::path(path).stem().string();
+  std::string line;
+  int line_no = 0;
+  bool header_allowed = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string s = trim(line);
+    if (s.empty() || s[0] == '#') continue;
+    const auto where = [&] { return path + ":" + std::to_string(line_no) + ": "; };
+    if (header_allowed && std::isalpha(static_cast<unsigned char>(s[0]))) {
+      if (s != "x,y,z,r") throw std::runtime_error(where() + "expected header 'x,y,z,r', got '" + s + "'");
+      header_allowed = false;
+      continue;
+    }
+    header_allowed = false;
+    double v[4];
+    const char* p = s.c_str();
+    for (int k = 0; k < 4; ++k) {
+      char* end = nullptr;
+      v[k] = std::strtod(p, &end);
+      if (end == p) throw std::runtime_error(where() + "expected 4 numbers x,y,z,r, got '" + s + "'");
+      p = end;
+      while (*p == ' ' || *p == '\t') ++p;
+      if (k < 3) {
+        if (*p != ',') throw std::runtime_error(where() + "expected 4 comma-separated numbers, got '" + s + "'");
+        ++p;
+      }
+    }
+    if (*p != '\0') throw std::runtime_error(where() + "trailing text after 4 numbers in '" + s + "'");
+    if (!(v[3] > 0.0) || !std::isfinite(v[0] + v[1] + v[2] + v[3]))
+      throw std::runtime_error(where() + "radius must be positive and values finite in '" + s + "'");
+    t.spheres.push_back({Vec3(v[0], v[1], v[2]), v[3]});
+  }
+  if (t.spheres.empty()) throw std::runtime_error("cluster template: no spheres in " + path);
+  return t;
+}
+
+void write_template_csv(const std::string& path, const ClusterTemplate& t,
+                        const std::vector<std::string>& comments) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cluster template: cannot write " + path);
+  for (const auto& c : comments) out << "# " << c << '\n';
+  out << "x,y,z,r\n" << std::setprecision(9);
+  for (const auto& s : t.spheres) out << s.x.x() << ',' << s.x.y() << ',' << s.x.z() << ',' << s.radius << '\n';
+}
+
+SphereSeed enclosing_sphere(const std::vector<SphereSeed>& spheres) {
+  if (spheres.empty()) return {};
+  // Badoiu-Clarkson: step toward the farthest sphere with a shrinking step. It converges to the
+  // minimax centre; the radius is then the exact farthest reach from that centre.
+  Vec3 c = Vec3::Zero();
+  for (const auto& s : spheres) c += s.x;
+  c /= static_cast<double>(spheres.size());
+  const auto farthest = [&](const Vec3& at, Vec3& point) {
+    double best = -1.0;
+    for (const auto& s : spheres) {
+      const Vec3 d = s.x - at;
+      const double n = d.norm();
+      const double reach = n + s.radius;
+      if (reach > best) {
+        best = reach;
+        point = n > 0.0 ? Vec3(s.x + d / n * s.radius) : Vec3(s.x + Vec3(s.radius, 0, 0));
+      }
+    }
+    return best;
+  };
+  Vec3 p = Vec3::Zero();
+  for (int k = 1; k <= 20000; ++k) {
+    farthest(c, p);
+    c += (p - c) / (k + 1.0);
+  }
+  return {c, farthest(c, p)};
+}
+
+std::vector<SphereSeed> place_cluster(const ClusterTemplate& t, double size, const Vec3& centre,
+                                      const Quat& orientation) {
+  if (!(size > 0.0)) throw std::invalid_argument("place_cluster: size must be positive");
+  const SphereSeed hull = enclosing_sphere(t.spheres);
+  const double scale = size / (2.0 * hull.radius);
+  const Mat3 r = orientation.normalized().toRotationMatrix();
+  std::vector<SphereSeed> out;
+  out.reserve(t.spheres.size());
+  for (const auto& s : t.spheres) out.push_back({centre + scale * (r * (s.x - hull.x)), scale * s.radius});
+  return out;
+}
+
+ShapeDescriptors describe(const ClusterTemplate& t) {
+  ShapeDescriptors d;
+  if (t.spheres.empty()) return d;
+  // Work about the mean centre: the surface quadrature is exact only up to its error times |x|.
+  Vec3 mean = Vec3::Zero();
+  for (const auto& b : t.spheres) mean += b.x;
+  mean /= static_cast<double>(t.spheres.size());
+  std::vector<SphereSeed> s = t.spheres;
+  for (auto& b : s) b.x -= mean;
+  const auto surf = exposed_surface(s, 1200);
+  // Divergence theorem: div(x) = 3, div(x x_i) = 4 x_i, div(x x_i x_j) = 5 x_i x_j.
+  double vol = 0.0, area = 0.0;
+  Vec3 first = Vec3::Zero();
+  Mat3 second = Mat3::Zero();
+  for (const auto& p : surf) {
+    const double xn = p.x.dot(p.n) * p.w;
+    area += p.w;
+    vol += xn / 3.0;
+    first += p.x * (xn / 4.0);
+    second += p.x * p.x.transpose() * (xn / 5.0);
+  }
+  const Vec3 centroid = first / vol;
+  const Mat3 cov = second / vol - centroid * centroid.transpose();
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(cov);  // ascending eigenvalues
+  const Mat3 axes = eig.eigenvectors();
+
+  Vec3 extent;
+  for (int k = 0; k < 3; ++k) {
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (const auto& b : s) {
+      const double c = axes.col(k).dot(b.x);
+      lo = std::min(lo, c - b.radius);
+      hi = std::max(hi, c + b.radius);
+    }
+    extent[k] = hi - lo;
+  }
+  // Name the extents by size: the axis of largest variance need not be the longest extent.
+  std::sort(extent.data(), extent.data() + 3);
+  d.length = extent[2];
+  d.intermediate = extent[1];
+  d.shortest = extent[0];
+  d.elongation = d.intermediate / d.length;
+  d.flatness = d.shortest / d.intermediate;
+  d.volume = vol;
+  d.surface = area;
+  d.sphericity = std::cbrt(pi) * std::pow(6.0 * vol, 2.0 / 3.0) / area;
+
+  // A solid ellipsoid of semi-axis a has variance a^2 / 5 along it; rescale to the union's volume.
+  Vec3 semi;
+  for (int k = 0; k < 3; ++k) semi[k] = std::sqrt(5.0 * std::max(eig.eigenvalues()[k], 0.0));
+  semi *= std::cbrt(vol / (4.0 / 3.0 * pi * semi.prod()));
+  double sum = 0.0;
+  int hits = 0;
+  for (const Vec3& u : fibonacci_directions(4000)) {
+    const double rho = outer_radius(s, centroid, u);
+    if (rho <= 0.0) continue;
+    const Vec3 q = axes.transpose() * u;
+    const double rho_e = 1.0 / q.cwiseQuotient(semi).norm();
+    sum += (rho / rho_e - 1.0) * (rho / rho_e - 1.0);
+    ++hits;
+  }
+  d.angularity = hits > 0 ? std::sqrt(sum / hits) : 0.0;
+  return d;
+}
+
+ClusterTemplate generate_template(const TemplateBody& body) {
+  if (body.plane_normals.size() != body.plane_offsets.size())
+    throw std::invalid_argument("generate_template: one offset per plane normal");
+  if (body.sphere_count < 2 || !(body.radius_ratio >= 1.0))
+    throw std::invalid_argument("generate_template: need at least two spheres and ratio >= 1");
+  const Vec3 a = body.semi_axes;
+  const auto inside = [&](const Vec3& x) {
+    const Vec3 q = x.cwiseQuotient(a);
+    if (q.squaredNorm() > 1.0) return false;
+    for (std::size_t k = 0; k < body.plane_normals.size(); ++k)
+      if (body.plane_normals[k].dot(q) > body.plane_offsets[k]) return false;
+    return true;
+  };
+  // The body is convex and holds the origin, so its surface is found exactly along rays.
+  std::vector<Vec3> surface;
+  for (const Vec3& u : fibonacci_directions(6000)) {
+    const Vec3 ua = u.cwiseQuotient(a);
+    double tmax = 1.0 / ua.norm();
+    for (std::size_t k = 0; k < body.plane_normals.size(); ++k) {
+      const double c = body.plane_normals[k].dot(ua);
+      if (c > 0.0) tmax = std::min(tmax, body.plane_offsets[k] / c);
+    }
+    surface.push_back(tmax * u);
+  }
+  const auto inscribed = [&](const Vec3& x) {
+    double best = std::numeric_limits<double>::max();
+    for (const Vec3& p : surface) best = std::min(best, (p - x).squaredNorm());
+    return std::sqrt(best);
+  };
+
+  // Voxels of the body measure coverage; candidate centres sit on every second voxel.
+  // About 16,000 cells over the bounding box: fine enough for 41-44 spheres, cheap to search.
+  const double h = std::cbrt(8.0 * a.prod() / 16000.0);
+  const Eigen::Vector3i n = (2.0 * a / h).array().ceil().cast<int>();
+  std::vector<Vec3> voxels;
+  std::vector<Vec3> cand;
+  std::vector<double> cand_r;
+  for (int i = 0; i < n.x(); ++i)
+    for (int j = 0; j < n.y(); ++j)
+      for (int k = 0; k < n.z(); ++k) {
+        const Vec3 x = Vec3(i + 0.5, j + 0.5, k + 0.5) * h - n.cast<double>() * (0.5 * h);
+        if (!inside(x)) continue;
+        voxels.push_back(x);
+        if (i % 2 == 0 && j % 2 == 0 && k % 2 == 0) {
+          cand.push_back(x);
+          cand_r.push_back(inscribed(x));
+        }
+      }
+  if (cand.empty()) throw std::runtime_error("generate_template: body too small for its grid: " + body.name);
+  const double r_max = *std::max_element(cand_r.begin(), cand_r.end());
+  const double r_min = r_max / body.radius_ratio;
+  for (double& r : cand_r) r = std::clamp(r, r_min, r_max);
+
+  std::vector<char> covered(voxels.size(), 0);
+  std::vector<SphereSeed> chosen;
+  const auto connected = [&](const Vec3& x, double r) {
+    if (chosen.empty()) return true;
+    for (const auto& c : chosen)
+      if ((c.x - x).norm() < r + c.radius - 0.1 * std::min(r, c.radius)) return true;
+    return false;
+  };
+  const auto gain = [&](const Vec3& x, double r) {
+    int g = 0;
+    for (std::size_t v = 0; v < voxels.size(); ++v)
+      if (!covered[v] && (voxels[v] - x).squaredNorm() < r * r) ++g;
+    return g;
+  };
+  for (int pick = 0; pick < body.sphere_count; ++pick) {
+    const bool last = pick + 1 == body.sphere_count;
+    bool need_small = last;
+    for (const auto& c : chosen) need_small = need_small && c.radius > r_min * (1.0 + 1e-9);
+    int best_gain = -1;
+    std::size_t best = 0;
+    for (std::size_t c = 0; c < cand.size(); ++c) {
+      const double r = need_small ? r_min : cand_r[c];
+      if (!connected(cand[c], r)) continue;
+      const int g = gain(cand[c], r);
+      // The first sphere is the largest inscribed one: it fixes r_max.
+      if (pick == 0 && cand_r[c] < r_max) continue;
+      if (g > best_gain) {
+        best_gain = g;
+        best = c;
+      }
+    }
+    if (best_gain < 0) throw std::runtime_error("generate_template: no connected candidate for " + body.name);
+    const double r = need_small ? r_min : cand_r[best];
+    chosen.push_back({cand[best], r});
+    for (std::size_t v = 0; v < voxels.size(); ++v)
+      if ((voxels[v] - cand[best]).squaredNorm() < r * r) covered[v] = 1;
+  }
+
+  const SphereSeed hull = enclosing_sphere(chosen);
+  ClusterTemplate t;
+  t.name = body.name;
+  for (const auto& c : chosen) t.spheres.push_back({(c.x - hull.x) / (2.0 * hull.radius), c.radius / (2.0 * hull.radius)});
+  return t;
+}
+
+}  // namespace ballast

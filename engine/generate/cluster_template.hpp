@@ -1,0 +1,80 @@
+#pragma once
+// Sphere-cluster templates for ballast stones (002: four shapes, 44/41/41/41 spheres, largest to
+// smallest radius 5:1). A template is stored in units of the cluster size: the smallest sphere
+// enclosing the cluster has unit diameter and is centred at the origin. Placing a cluster scales
+// every sphere by the wanted size, so the sphere count per template never changes.
+
+#include "engine/core/types.hpp"
+#include "engine/generate/packing.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ballast {
+
+/// A named set of spheres describing one stone shape.
+struct ClusterTemplate {
+  std::string name;
+  std::vector<SphereSeed> spheres;
+};
+
+/// Reads a template CSV: `#` comment lines, an optional `x,y,z,r` header, then one sphere a line.
+/// The name is the file stem. Throws std::runtime_error naming the file and line on bad input.
+ClusterTemplate read_template_csv(const std::string& path);
+
+/// Writes a template CSV with the given comment lines (each gets a leading `# `).
+void write_template_csv(const std::string& path, const ClusterTemplate& t,
+                        const std::vector<std::string>& comments);
+
+/// Smallest sphere enclosing all spheres (iterative, accurate to ~1e-4 of its radius).
+SphereSeed enclosing_sphere(const std::vector<SphereSeed>& spheres);
+
+/// Spheres of a cluster of the given size: `size` is the diameter of the smallest sphere that
+/// encloses the cluster (what a cluster "diameter" means in 002's point-load tests). The enclosing
+/// sphere's centre goes to `centre` and the template is turned by `orientation` about it.
+std::vector<SphereSeed> place_cluster(const ClusterTemplate& t, double size, const Vec3& centre,
+                                      const Quat& orientation);
+
+/// Shape descriptors of the union of a template's spheres. All are scale and rotation invariant.
+struct ShapeDescriptors {
+  double length = 0.0;        // L, I, S: extents of the union along its principal axes
+  double intermediate = 0.0;
+  double shortest = 0.0;
+  double elongation = 0.0;    // I / L (small = elongated)
+  double flatness = 0.0;      // S / I (small = flat)
+  double volume = 0.0;        // of the union of the spheres
+  double surface = 0.0;       // exposed surface of the union
+  double sphericity = 0.0;    // Wadell: surface of the equal-volume sphere / surface
+  double angularity = 0.0;    // RMS relative deviation of the outline from the equivalent ellipsoid
+};
+
+/// Measures a template deterministically. Surface, volume and moments come from a fixed
+/// quadrature over each sphere's exposed surface (divergence theorem, so overlaps are counted
+/// once). The principal axes are those of the union's volume moments. Angularity: along fixed
+/// rays from the centroid, the outermost radius rho of the union is compared with that of the
+/// ellipsoid having the union's principal moments, scaled to the union's volume; the index is
+/// the RMS of rho / rho_ellipsoid - 1. An ellipsoid scores 0; corners and edges that stick out of
+/// (and faces that fall inside) the ellipsoid raise it.
+ShapeDescriptors describe(const ClusterTemplate& t);
+
+/// The body a template generator fills: an ellipsoid with semi-axes `semi_axes`, cut by planes
+/// n . (x / semi_axes) <= offset (n unit, in the ellipsoid's unit-sphere frame). Planes give
+/// corners and edges (angularity); without planes the body is smooth.
+struct TemplateBody {
+  std::string name;
+  Vec3 semi_axes = Vec3::Ones();
+  std::vector<Vec3> plane_normals;
+  std::vector<double> plane_offsets;
+  int sphere_count = 41;
+  double radius_ratio = 5.0;  // largest : smallest sphere radius
+};
+
+/// Fills the body with spheres, deterministically: candidate centres on a grid inside the body
+/// get the radius of the largest inscribed sphere there, clamped to [r_max / ratio, r_max]; spheres
+/// are chosen greedily by how much uncovered body volume they add, and each must overlap one
+/// already chosen by at least a tenth of the smaller radius, so the cluster is one connected piece
+/// (parallel bonds join every sphere). The last sphere is forced to r_max / ratio if no smaller
+/// one was chosen, so the ratio is exact. The result is normalised to a unit enclosing sphere.
+ClusterTemplate generate_template(const TemplateBody& body);
+
+}  // namespace ballast
