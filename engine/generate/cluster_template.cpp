@@ -1,7 +1,6 @@
 #include "engine/generate/cluster_template.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -101,7 +100,8 @@ ClusterTemplate read_template_csv(const std::string& path) {
       p = end;
       while (*p == ' ' || *p == '\t') ++p;
       if (k < 3) {
-        if (*p != ',') throw std::runtime_error(where() + "expected 4 comma-separated numbers, got '" + s + "'");
+        if (*p != ',')
+          throw std::runtime_error(where() + "expected 4 comma-separated numbers, got '" + s + "'");
         ++p;
       }
     }
@@ -120,7 +120,8 @@ void write_template_csv(const std::string& path, const ClusterTemplate& t,
   if (!out) throw std::runtime_error("cluster template: cannot write " + path);
   for (const auto& c : comments) out << "# " << c << '\n';
   out << "x,y,z,r\n" << std::setprecision(9);
-  for (const auto& s : t.spheres) out << s.x.x() << ',' << s.x.y() << ',' << s.x.z() << ',' << s.radius << '\n';
+  for (const auto& s : t.spheres)
+    out << s.x.x() << ',' << s.x.y() << ',' << s.x.z() << ',' << s.radius << '\n';
 }
 
 SphereSeed enclosing_sphere(const std::vector<SphereSeed>& spheres) {
@@ -172,7 +173,7 @@ ShapeDescriptors describe(const ClusterTemplate& t) {
   mean /= static_cast<double>(t.spheres.size());
   std::vector<SphereSeed> s = t.spheres;
   for (auto& b : s) b.x -= mean;
-  const auto surf = exposed_surface(s, 1200);
+  const auto surf = exposed_surface(s, 2400);
   // Divergence theorem: div(x) = 3, div(x x_i) = 4 x_i, div(x x_i x_j) = 5 x_i x_j.
   double vol = 0.0, area = 0.0;
   Vec3 first = Vec3::Zero();
@@ -322,7 +323,8 @@ ClusterTemplate generate_template(const TemplateBody& body) {
   const SphereSeed hull = enclosing_sphere(chosen);
   ClusterTemplate t;
   t.name = body.name;
-  for (const auto& c : chosen) t.spheres.push_back({(c.x - hull.x) / (2.0 * hull.radius), c.radius / (2.0 * hull.radius)});
+  for (const auto& c : chosen)
+    t.spheres.push_back({(c.x - hull.x) / (2.0 * hull.radius), c.radius / (2.0 * hull.radius)});
   return t;
 }
 

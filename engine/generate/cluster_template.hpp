@@ -4,11 +4,11 @@
 // enclosing the cluster has unit diameter and is centred at the origin. Placing a cluster scales
 // every sphere by the wanted size, so the sphere count per template never changes.
 
-#include "engine/core/types.hpp"
-#include "engine/generate/packing.hpp"
-
 #include <string>
 #include <vector>
+
+#include "engine/core/types.hpp"
+#include "engine/generate/packing.hpp"
 
 namespace ballast {
 
@@ -37,15 +37,15 @@ std::vector<SphereSeed> place_cluster(const ClusterTemplate& t, double size, con
 
 /// Shape descriptors of the union of a template's spheres. All are scale and rotation invariant.
 struct ShapeDescriptors {
-  double length = 0.0;        // L, I, S: extents of the union along its principal axes
+  double length = 0.0;  // L, I, S: extents of the union along its principal axes
   double intermediate = 0.0;
   double shortest = 0.0;
-  double elongation = 0.0;    // I / L (small = elongated)
-  double flatness = 0.0;      // S / I (small = flat)
-  double volume = 0.0;        // of the union of the spheres
-  double surface = 0.0;       // exposed surface of the union
-  double sphericity = 0.0;    // Wadell: surface of the equal-volume sphere / surface
-  double angularity = 0.0;    // RMS relative deviation of the outline from the equivalent ellipsoid
+  double elongation = 0.0;  // I / L (small = elongated)
+  double flatness = 0.0;    // S / I (small = flat)
+  double volume = 0.0;      // of the union of the spheres
+  double surface = 0.0;     // exposed surface of the union
+  double sphericity = 0.0;  // Wadell: surface of the equal-volume sphere / surface
+  double angularity = 0.0;  // RMS relative deviation of the outline from the equivalent ellipsoid
 };
 
 /// Measures a template deterministically. Surface, volume and moments come from a fixed
