@@ -277,8 +277,18 @@ spec::LammpsDataSource read_lammps(const MapReader& m, const Names& names) {
   return src;
 }
 
+spec::ClusterSource read_cluster(const MapReader& m) {
+  spec::ClusterSource src;
+  src.template_file = m.ctx().resolve_path(m.string("template"));
+  src.size = m.number("size", Range::positive, "m");
+  src.center = m.vec3("center", "m");
+  src.rotation = m.vec3_or("rotation_deg", "degrees", Vec3::Zero()) * degree;
+  src.body = m.integer_or("body", 0, -1);
+  return src;
+}
+
 spec::ParticleSource read_source(const MapReader& m, const Names& names) {
-  static const std::vector<std::string> kinds{"explicit", "lattice", "random", "lammps_data"};
+  static const std::vector<std::string> kinds{"explicit", "lattice", "random", "lammps_data", "cluster"};
   const std::size_t kind = m.choice("type", kinds);
   const std::string what = "particle type '" + kinds[kind] + "'";
   switch (kind) {
@@ -295,9 +305,14 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
                "radius_min", "radius_max", "psd", "porosity", "count", "max_attempts", "allow_overlap"},
               what);
       break;
-    default:
+    case 3:
       m.allow({"type", "velocity", "angular_velocity", "fixity", "file", "types", "frozen_types",
                "read_velocities"},
+              what);
+      break;
+    default:
+      m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "template", "size", "center",
+               "rotation_deg", "body"},
               what);
   }
   spec::ParticleSource src;
@@ -311,7 +326,8 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
     case 0: src.kind = read_explicit(m, src.state); break;
     case 1: src.kind = read_lattice(m); break;
     case 2: src.kind = read_random(m); break;
-    default: src.kind = read_lammps(m, names);
+    case 3: src.kind = read_lammps(m, names); break;
+    default: src.kind = read_cluster(m);
   }
   return src;
 }

@@ -1,5 +1,6 @@
 #include "engine/scenario/builder.hpp"
 
+#include "engine/generate/cluster_template.hpp"
 #include "engine/generate/packing.hpp"
 #include "engine/walls/stl_reader.hpp"
 
@@ -143,6 +144,13 @@ void build_system(const spec::Scenario& sc, System& sys) {
 
   std::mt19937_64 rng(sc.seed);
   ParticleId next_id = 1;
+  // Clusters without a body ID get new ones after every ID the scenario names itself.
+  BodyId next_body = 0;
+  for (const auto& src : sc.particles) {
+    if (const auto* e = std::get_if<spec::ExplicitSource>(&src.kind))
+      for (const auto& sphere : e->spheres) next_body = std::max(next_body, sphere.body + 1);
+    if (const auto* c = std::get_if<spec::ClusterSource>(&src.kind)) next_body = std::max(next_body, c->body + 1);
+  }
   auto add_sphere = [&](const Vec3& x, double r, MaterialIndex mat, BodyId body, const spec::SphereState& st,
                         const std::string& key) {
     const double rho = sys.laws.material_density[static_cast<std::size_t>(mat)];
@@ -171,6 +179,19 @@ void build_system(const spec::Scenario& sc, System& sys) {
                 st.fixity |= e.fixity;
                 add_sphere(e.position, e.radius, mat, e.body, st, key);
               }
+            } else if constexpr (std::is_same_v<S, spec::ClusterSource>) {
+              ClusterTemplate t;
+              try {
+                t = read_template_csv(s.template_file);
+              } catch (const std::exception& e) {
+                fail(key + ".template", e.what());
+              }
+              const Quat q = Eigen::AngleAxisd(s.rotation.z(), Vec3::UnitZ()) *
+                             Eigen::AngleAxisd(s.rotation.y(), Vec3::UnitY()) *
+                             Eigen::AngleAxisd(s.rotation.x(), Vec3::UnitX());
+              const BodyId body = s.body >= 0 ? s.body : next_body++;
+              for (const auto& seed : place_cluster(t, s.size, s.center, q))
+                add_sphere(seed.x, seed.radius, mat, body, src.state, key);
             } else if constexpr (std::is_same_v<S, spec::LatticeSource>) {
               const auto seeds = s.kind == spec::LatticeSource::Kind::cubic
                                      ? cubic_lattice(s.lo, s.hi, s.radius, s.spacing)

@@ -116,11 +116,22 @@ struct LammpsDataSource {
   bool read_velocities = true;
 };
 
+/// One breakable cluster from a sphere-cluster template (scenarios/templates/*.csv), scaled so
+/// its enclosing sphere has diameter `size`, rotated by `rotation` (x, then y, then z, rad) and
+/// centred at `center`. Its spheres share one body ID (a new one unless `body` is given).
+struct ClusterSource {
+  std::string template_file;
+  double size = 0.0;  ///< m
+  Vec3 center = Vec3::Zero();
+  Vec3 rotation = Vec3::Zero();
+  BodyId body = -1;
+};
+
 /// A source of spheres of one material.
 struct ParticleSource {
   std::string material;  ///< ignored by LammpsDataSource (it maps types)
   SphereState state;
-  std::variant<ExplicitSource, LatticeSource, RandomSource, LammpsDataSource> kind;
+  std::variant<ExplicitSource, LatticeSource, RandomSource, LammpsDataSource, ClusterSource> kind;
 };
 
 /// Infinite plane through `point`; spheres live on the side `normal` points to.
