@@ -22,6 +22,9 @@
 namespace ballast::mpi {
 namespace {
 
+using testing::world_rank;
+using testing::world_size;
+
 using testing::gather_owned;
 using testing::SphereSample;
 
@@ -35,16 +38,6 @@ constexpr double ghost_cutoff = 2.0 * small_radius + small_skin;
 constexpr double box = 1.0;   // m, periodic in x and y, open in z
 constexpr double dt = 2e-4;   // s; the spheres are driven, so any step is stable
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
 
 spec::Scenario scenario(const std::vector<spec::ExplicitSphere>& spheres, double sphere_skin) {
   spec::Scenario sc;

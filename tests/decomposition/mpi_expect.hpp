@@ -7,6 +7,20 @@
 
 namespace ballast::testing {
 
+/// This process's rank in MPI_COMM_WORLD.
+inline int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+/// The number of ranks in MPI_COMM_WORLD.
+inline int world_size() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
 /// True on every rank iff `ok` holds on every rank.
 inline bool all_ranks(bool ok) {
   int v = ok ? 1 : 0;

@@ -21,6 +21,8 @@
 namespace ballast::mpi {
 namespace {
 
+using testing::world_size;
+
 constexpr double r_min = 0.003, r_max = 0.004;  // m
 constexpr double width = 0.04;                  // m, column cross-section width x width
 constexpr double height = 0.9;                  // m, the spheres start spread over all of it
@@ -28,11 +30,6 @@ constexpr double dt = 2e-5;                     // s, ~0.2 of the critical step
 constexpr std::int64_t steps = 8000;            // 0.16 s: the top spheres have fallen ~0.26 m
 constexpr double threshold = 1.1;
 
-int world_size() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
 
 spec::Scenario scenario(std::int64_t count) {
   testing::OpenBox box;

@@ -25,6 +25,9 @@
 namespace ballast::mpi {
 namespace {
 
+using testing::world_rank;
+using testing::world_size;
+
 using testing::gather_owned;
 using testing::SphereSample;
 
@@ -68,16 +71,6 @@ bool ids_are_one_to_n(const std::vector<SphereSample>& s) {
   return static_cast<std::int64_t>(s.size()) == sphere_count;
 }
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
 
 TEST(SettlingAgreement, RerunOnTheSameRanksIsBitIdentical) {
   SystemStats first_stats, second_stats;
