@@ -583,6 +583,52 @@ void read_output(const MapReader& top, spec::Scenario& s) {
   s.output.snapshot_every = m.integer_or("snapshot_every", 0, s.output.snapshot_every);
 }
 
+void read_measure(const MapReader& top, const Names& names, const std::vector<std::string>& stage_names,
+                  spec::Scenario& s) {
+  if (!top.has("measure")) return;
+  const MapReader m(top.ctx(), top.at("measure"), top.path("measure"));
+  m.allow({"test", "stage", "axis", "force", "gauge", "length", "area", "diameter", "modulus_range"},
+          "the measure block");
+  spec::Measure out;
+  const std::vector<std::string> tests{"compression", "tension", "point_load"};
+  out.test = static_cast<spec::Measure::Test>(m.choice("test", tests));
+  out.stage = read_reference(m.ctx(), m.at("stage"), m.path("stage"), stage_names, "stage");
+  out.axis = m.direction_or("axis", Vec3::UnitZ());
+  auto read_members = [&](std::string_view key, std::size_t min_size) {
+    const std::string path = m.path(key);
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at(key), path, min_size);
+    std::vector<std::string> members;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      members.push_back(read_reference(m.ctx(), list[i], element_path(path, i), names.walls, "wall"));
+    return members;
+  };
+  out.force = read_members("force", 1);
+  const std::vector<std::string> gauge = read_members("gauge", 2);
+  if (gauge.size() != 2) m.fail("gauge", "expected exactly two walls whose separation is the gauge");
+  if (gauge[0] == gauge[1]) m.fail("gauge", "expected two different walls");
+  out.gauge = {gauge[0], gauge[1]};
+  if (m.has("length")) {
+    const YAML::Node& node = m.at("length");
+    if (!(node.IsScalar() && node.Scalar() == "auto")) out.length = m.number("length", Range::positive, "m");
+  }
+  out.area = m.number_or("area", Range::positive, "m^2", 0.0);
+  out.diameter = m.number_or("diameter", Range::positive, "m", 0.0);
+  if (out.test == spec::Measure::Test::point_load && out.diameter <= 0.0)
+    m.fail("diameter", "a point-load test needs the equivalent diameter De (Is = P / De^2), in m");
+  if (out.test != spec::Measure::Test::point_load && out.area <= 0.0)
+    m.fail("area", "a compression or tension test needs the cross-section area for the stress, in m^2");
+  if (m.has("modulus_range")) {
+    const std::string path = m.path("modulus_range");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("modulus_range"), path, 2);
+    if (list.size() != 2) m.fail("modulus_range", "expected [lo, hi], fractions of the peak stress");
+    out.modulus_lo = yaml::read_number(m.ctx(), list[0], element_path(path, 0), Range::fraction_open, "");
+    out.modulus_hi = yaml::read_number(m.ctx(), list[1], element_path(path, 1), Range::fraction_open, "");
+    if (!(out.modulus_lo < out.modulus_hi))
+      m.fail("modulus_range", "expected lo < hi, fractions of the peak stress");
+  }
+  s.measure = out;
+}
+
 // Calls `read(element_reader)` for each mapping in the optional list at `key`.
 template <class Read>
 void for_each_mapping(const MapReader& top, std::string_view key, std::size_t min_size, Read read) {
@@ -599,7 +645,7 @@ spec::Scenario read_scenario(const Context& ctx, const YAML::Node& root) {
   const MapReader top(ctx, root, "");
   top.allow({"name", "seed", "domain", "gravity", "timestep", "mass_scaling", "local_damping",
              "skin", "materials", "contacts", "bonds", "particles", "walls", "stages", "output",
-             "decomposition"},
+             "decomposition", "measure"},
             "a scenario");
   spec::Scenario s;
   s.name = top.string("name");
@@ -633,6 +679,7 @@ spec::Scenario read_scenario(const Context& ctx, const YAML::Node& root) {
   });
   read_output(top, s);
   read_decomposition(top, s);
+  read_measure(top, names, stage_names, s);
   return s;
 }
 

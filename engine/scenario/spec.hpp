@@ -231,6 +231,21 @@ struct Stage {
   std::optional<Vec3> gravity;          ///< overrides gravity for this stage
 };
 
+/// The laboratory test a scenario performs, so a run reports its curve and its numbers (UCS,
+/// tensile strip, point load). The force and gauge members name walls (or sphere groups).
+struct Measure {
+  enum class Test { compression, tension, point_load };
+  Test test = Test::compression;
+  std::string stage;                  ///< the stage whose curve is recorded
+  Vec3 axis = Vec3::UnitZ();          ///< loading axis (unit; its sign does not matter)
+  std::vector<std::string> force;     ///< members whose axial force magnitudes are averaged
+  std::array<std::string, 2> gauge;   ///< two members whose separation along the axis is the gauge
+  std::optional<double> length;       ///< gauge length, m (unset: separation at the stage start)
+  double area = 0.0;                  ///< cross-section for stress, m^2 (compression, tension)
+  double diameter = 0.0;              ///< point load: equivalent diameter De, m (Is = P / De^2)
+  double modulus_lo = 0.1, modulus_hi = 0.5;  ///< secant modulus between these fractions of the peak
+};
+
 /// Time-step control: the step comes from the model unless fixed.
 struct Timestep {
   std::optional<double> fixed;   ///< s
@@ -285,6 +300,7 @@ struct Scenario {
   std::vector<Stage> stages;
   Output output;
   Decomposition decomposition;
+  std::optional<Measure> measure;
 };
 
 }  // namespace ballast::spec

@@ -5,6 +5,7 @@
 #include "engine/scenario/builder.hpp"
 #include "engine/scenario/runner.hpp"
 #include "io/input_error.hpp"
+#include "io/measure_output.hpp"
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
+#include <memory>
 #include <cstdio>
 #include <stdexcept>
 
@@ -147,6 +149,15 @@ int run_run(const std::vector<std::string>& args) {
   io::ObserverFanOut observers;
   observers.add(output);
   observers.add(snapshots);
+  std::unique_ptr<SpecimenProbe> probe;
+  if (sc.measure) {
+    try {
+      probe = std::make_unique<SpecimenProbe>(sc, system);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(sc.source_file + ": " + e.what());
+    }
+    observers.add(*probe);
+  }
   if (o.restart.empty()) {
     runner.prepare();
     runner.run(observers);
@@ -166,6 +177,12 @@ int run_run(const std::vector<std::string>& args) {
                   static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),
                   static_cast<long long>(at.progress.steps));
     runner.resume(observers, at);
+  }
+  if (probe && world.rank() == 0) {
+    io::write_measure(dir, sc, *probe);
+    if (!o.quiet)
+      std::printf("measure: %s%s -> %s/measure.csv, result.json\n", io::measure_summary(probe->result()).c_str(),
+                  probe->finished() ? "" : " (stage not finished)", dir.c_str());
   }
   // Communication per rank (collective), for the weak-scaling check and the summary.
   const auto& hs = halo.stats();

@@ -71,4 +71,15 @@ stages:
     travel: {wall: top, distance: 3.0e-3}
     wall_motion:
       top: {type: velocity, velocity: [0, 0, -0.2]}
+# What the run reports: the platen stress-strain curve of the compression stage (measure.csv) and
+# E, peak strength and strain at peak (result.json).
+measure:
+  test: compression
+  stage: compress
+  axis: [0, 0, 1]
+  force: [top, bottom]   # mean of both platens
+  gauge: [top, bottom]   # strain = platen approach / settled height at the start of compress
+  length: auto
+  area: 2.25e-4
+  modulus_range: [0.1, 0.5]
 output: {directory: out/ucs_ballast, timeseries_every: 100, progress_seconds: 10}

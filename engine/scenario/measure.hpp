@@ -1,0 +1,86 @@
+#pragma once
+// The laboratory test a scenario performs (spec::Measure): a run observer that records the load
+// curve during one stage, and the analysis of that curve into the numbers a lab reports
+// (peak strength, strain at peak, secant modulus, point-load index).
+
+#include "engine/scenario/runner.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ballast {
+
+/// One recorded point of a specimen's load curve.
+struct CurvePoint {
+  std::int64_t step = 0;
+  double time = 0.0;          ///< s
+  double displacement = 0.0;  ///< change of the gauge separation (shortening or lengthening), m
+  double strain = 0.0;        ///< displacement / gauge length
+  double force = 0.0;         ///< mean axial force magnitude on the force members, N
+  double stress = 0.0;        ///< force / area, Pa (0 without an area)
+  std::int64_t bonds_broken = 0;  ///< bonds broken since the run started, all ranks
+};
+
+/// The numbers of one specimen test, as a lab would report them.
+struct SpecimenResult {
+  std::string test;               ///< compression, tension or point_load
+  double gauge_length = 0.0;      ///< m
+  double peak_force = 0.0;        ///< N
+  double peak_stress = 0.0;       ///< Pa
+  double strain_at_peak = 0.0;
+  double displacement_at_peak = 0.0;  ///< m
+  double modulus = 0.0;           ///< secant between the stated fractions of the peak, Pa (0: n/a)
+  double point_load_index = 0.0;  ///< Is = P / De^2, Pa (point load only)
+  double final_stress = 0.0;      ///< Pa
+  double final_force = 0.0;       ///< N
+  std::int64_t bonds_broken_at_peak = 0;
+  std::int64_t bonds_broken_total = 0;
+  std::int64_t points = 0;        ///< curve length
+
+  /// The metrics by name, in a fixed order (result.json, calibration targets).
+  [[nodiscard]] std::vector<std::pair<std::string, double>> metrics() const;
+};
+
+/// Peak, strain at peak, secant modulus and point-load index of a recorded curve. The modulus is
+/// the secant between the first crossings of lo * peak and hi * peak on the rising branch, with
+/// the strain interpolated linearly between recorded points.
+SpecimenResult analyse_curve(const spec::Measure& measure, const std::vector<CurvePoint>& curve);
+
+/// Records the curve of `scenario.measure` while its stage runs. Collective: every rank must
+/// observe the run (the bond-break counts are summed over ranks when the stage ends).
+class SpecimenProbe final : public RunObserver {
+ public:
+  /// Checks that the stage and the walls exist; throws std::invalid_argument naming them.
+  SpecimenProbe(const spec::Scenario& scenario, const System& system);
+
+  void stage_started(const System& system, const StageProgress& progress) override;
+  void step_done(const System& system, const StageProgress& progress) override;
+  void stage_finished(const System& system, const StageProgress& progress, bool met) override;
+  void run_interrupted(const System& system, const StageProgress& progress) override;
+
+  /// True once the measured stage has ended (or the run stopped inside it).
+  [[nodiscard]] bool finished() const { return finished_; }
+  [[nodiscard]] const std::vector<CurvePoint>& curve() const { return curve_; }
+  [[nodiscard]] const SpecimenResult& result() const { return result_; }
+
+ private:
+  /// Current separation of the two gauge members along the axis, m.
+  [[nodiscard]] double separation(const System& system) const;
+  void finish(const System& system);
+
+  /// Extent of a member along the axis as placed by the scenario, and its wall index.
+  struct Member {
+    std::size_t wall = 0;
+    double lo = 0.0, hi = 0.0;
+  };
+  const spec::Measure& measure_;
+  std::vector<std::size_t> force_walls_;
+  std::array<Member, 2> gauge_{};
+  bool recording_ = false, finished_ = false;
+  double start_separation_ = 0.0, length_ = 0.0;
+  std::vector<CurvePoint> curve_;
+  SpecimenResult result_;
+};
+
+}  // namespace ballast
