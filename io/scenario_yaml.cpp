@@ -1,5 +1,6 @@
 #include "io/scenario_yaml.hpp"
 
+#include "engine/scenario/material_library.hpp"
 #include "io/input_error.hpp"
 #include "io/yaml_overrides.hpp"
 #include "io/yaml_reader.hpp"
@@ -28,6 +29,13 @@ struct Names {
   std::vector<std::string> materials;
   std::vector<std::string> walls;
   std::vector<double> wall_areas;
+};
+
+/// Local damping asked for by contact presets read as `damping_reading: local`, and where.
+struct PresetDamping {
+  bool explicit_global = false;  ///< the scenario sets local_damping itself, which wins
+  std::optional<double> value;
+  std::string path;
 };
 
 std::string element_path(const std::string& path, std::size_t i) {
@@ -72,11 +80,12 @@ std::pair<std::string, std::string> read_material_pair(const MapReader& m, const
           read_reference(m.ctx(), list[1], element_path(path, 1), names.materials, "material")};
 }
 
-// Stiffness is given directly (kn, optional ks) or by the deformability method (emod, kratio).
-void check_stiffness_keys(const MapReader& m) {
+// Stiffness is given directly (kn, optional ks) or by the deformability method (emod, kratio);
+// a preset supplies emod and kratio, so with one neither is required.
+void check_stiffness_keys(const MapReader& m, bool preset = false) {
   const bool kn = m.has("kn"), emod = m.has("emod");
   if (kn && emod) m.fail("emod", "give the stiffness either by kn or by emod, not both");
-  if (!kn && !emod)
+  if (!kn && !emod && !preset)
     m.fail("", "missing stiffness: give kn (and optionally ks or kratio) or emod (and kratio)");
   if (emod && m.has("ks")) m.fail("ks", "ks cannot be combined with emod; set kratio instead");
   if (m.has("ks") && m.has("kratio")) m.fail("kratio", "give either ks or kratio, not both");
@@ -92,70 +101,122 @@ void check_unique_pair(const MapReader& m, std::vector<std::pair<std::string, st
   seen.push_back(pair);
 }
 
+// The preset named by the entry's `preset` key; an unknown name lists the known ones.
+template <class Preset>
+const Preset* read_preset(const MapReader& m, const Preset* (*find)(std::string_view),
+                          const std::vector<std::string>& known, const std::string& what) {
+  if (!m.has("preset")) return nullptr;
+  const std::string name = m.string("preset");
+  const Preset* p = find(name);
+  if (p == nullptr) {
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    m.fail("preset", "unknown " + what + " preset '" + name + "'; known: " + list + yaml::suggest(name, known));
+  }
+  return p;
+}
+
 std::vector<spec::Material> read_materials(const Context& ctx, const YAML::Node& node,
                                            const std::string& path, Names& names) {
   std::vector<spec::Material> out;
   const YAML::Node& list = yaml::require_list(ctx, node, path, 1);
   for (std::size_t i = 0; i < list.size(); ++i) {
     const MapReader m(ctx, list[i], element_path(path, i));
-    m.allow({"name", "density"}, "a material");
+    m.allow({"name", "preset", "density"}, "a material");
+    const spec::MaterialPreset* preset =
+        read_preset(m, &spec::find_material_preset, spec::material_preset_names(), "material");
     spec::Material mat;
     mat.name = m.string("name");
     if (index_of(names.materials, mat.name) != names.materials.size())
       m.fail("name", "duplicate material name '" + mat.name + "'");
     // 0 is allowed: a wall-only material has no mass.
-    mat.density = m.number("density", Range::non_negative, "kg/m^3");
+    mat.density = preset ? m.number_or("density", Range::non_negative, "kg/m^3", preset->density)
+                         : m.number("density", Range::non_negative, "kg/m^3");
     names.materials.push_back(mat.name);
     out.push_back(mat);
   }
   return out;
 }
 
-spec::Contact read_contact(const MapReader& m, const Names& names) {
-  m.allow({"materials", "kn", "ks", "emod", "kratio", "damping_normal", "damping_shear",
-           "gamma_normal", "gamma_shear", "friction", "no_tension"},
+spec::Contact read_contact(const MapReader& m, const Names& names, PresetDamping& damping) {
+  m.allow({"materials", "preset", "damping_reading", "kn", "ks", "emod", "kratio", "damping_normal",
+           "damping_shear", "gamma_normal", "gamma_shear", "friction", "no_tension"},
           "a contact");
+  const spec::ContactPreset* preset =
+      read_preset(m, &spec::find_contact_preset, spec::contact_preset_names(), "contact");
+  if (m.has("damping_reading") && !preset)
+    m.fail("damping_reading", "damping_reading says how a preset's damping ratio is applied; "
+                              "give a preset, or set damping_normal/damping_shear directly");
   spec::Contact c;
+  if (preset) {
+    const auto reading = static_cast<spec::DampingReading>(
+        m.has("damping_reading") ? m.choice("damping_reading", {"local", "dashpot"}) : 0);
+    c = spec::make_contact(*preset, reading);
+    // A preset's stiffness is by emod; kn given next to it replaces that.
+    if (m.has("kn")) c.emod.reset();
+    if (const auto alpha = spec::local_damping(*preset, reading)) {
+      if (!damping.explicit_global && damping.value && *damping.value != *alpha)
+        m.fail("preset", "its local damping " + std::to_string(*alpha) + " differs from the " +
+                             std::to_string(*damping.value) + " of " + damping.path +
+                             "; set the top-level local_damping explicitly");
+      damping.value = alpha;
+      damping.path = m.path("preset");
+    }
+  }
   std::tie(c.material_a, c.material_b) = read_material_pair(m, names);
-  check_stiffness_keys(m);
+  check_stiffness_keys(m, preset != nullptr);
   c.kn = m.opt_number("kn", Range::positive, "N/m");
   c.ks = m.opt_number("ks", Range::positive, "N/m");
-  c.emod = m.opt_number("emod", Range::positive, "Pa");
+  if (m.has("emod")) c.emod = m.opt_number("emod", Range::positive, "Pa");
   c.kratio = m.number_or("kratio", Range::positive, "", c.kratio);
   if (m.has("damping_normal") && m.has("gamma_normal"))
     m.fail("gamma_normal", "give either damping_normal or gamma_normal, not both");
   if (m.has("damping_shear") && m.has("gamma_shear"))
     m.fail("gamma_shear", "give either damping_shear or gamma_shear, not both");
-  c.damping_normal = m.number_or("damping_normal", Range::fraction, "", 0.0);
-  c.damping_shear = m.number_or("damping_shear", Range::fraction, "", 0.0);
+  // A rate-form dashpot given next to a preset replaces the preset's ratio-form one.
+  if (m.has("gamma_normal")) c.damping_normal = 0.0;
+  if (m.has("gamma_shear")) c.damping_shear = 0.0;
+  c.damping_normal = m.number_or("damping_normal", Range::fraction, "", c.damping_normal);
+  c.damping_shear = m.number_or("damping_shear", Range::fraction, "", c.damping_shear);
   c.gamma_normal = m.number_or("gamma_normal", Range::non_negative, "1/s", 0.0);
   c.gamma_shear = m.number_or("gamma_shear", Range::non_negative, "1/s", 0.0);
-  c.friction = m.number("friction", Range::non_negative, "");
+  c.friction = preset ? m.number_or("friction", Range::non_negative, "", c.friction)
+                      : m.number("friction", Range::non_negative, "");
   c.no_tension = m.boolean_or("no_tension", false);
   return c;
 }
 
 spec::Bond read_bond(const MapReader& m, const Names& names) {
-  m.allow({"materials", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
+  m.allow({"materials", "preset", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
            "tensile_strength", "cohesion", "friction_angle_deg", "moment_factor",
            "same_body_only"},
           "a bond");
+  const spec::BondPreset* preset =
+      read_preset(m, &spec::find_bond_preset, spec::bond_preset_names(), "bond");
   spec::Bond b;
+  if (preset) {
+    b = spec::make_bond(*preset);
+    if (m.has("kn")) b.emod.reset();
+  }
   std::tie(b.material_a, b.material_b) = read_material_pair(m, names);
-  check_stiffness_keys(m);
-  b.gap = m.number_or("gap", Range::non_negative, "m", 0.0);
+  check_stiffness_keys(m, preset != nullptr);
+  b.gap = m.number_or("gap", Range::non_negative, "m", b.gap);
   b.radius_multiplier = m.number_or("radius_multiplier", Range::positive, "", 1.0);
   b.kn = m.opt_number("kn", Range::positive, "Pa/m");
   b.ks = m.opt_number("ks", Range::positive, "Pa/m");
-  b.emod = m.opt_number("emod", Range::positive, "Pa");
-  b.kratio = m.number_or("kratio", Range::positive, "", 1.0);
-  b.tensile_strength = m.number("tensile_strength", Range::non_negative, "Pa");
-  b.cohesion = m.number("cohesion", Range::non_negative, "Pa");
-  const double phi = m.number_or("friction_angle_deg", Range::non_negative, "degrees", 0.0);
-  if (phi >= 90.0)
-    m.fail("friction_angle_deg", "expected a friction angle below 90 degrees, got " +
-                                     yaml::describe(*m.find("friction_angle_deg")));
-  b.friction_angle = phi * degree;
+  if (m.has("emod")) b.emod = m.opt_number("emod", Range::positive, "Pa");
+  b.kratio = m.number_or("kratio", Range::positive, "", b.kratio);
+  b.tensile_strength = preset ? m.number_or("tensile_strength", Range::non_negative, "Pa", b.tensile_strength)
+                              : m.number("tensile_strength", Range::non_negative, "Pa");
+  b.cohesion = preset ? m.number_or("cohesion", Range::non_negative, "Pa", b.cohesion)
+                      : m.number("cohesion", Range::non_negative, "Pa");
+  if (m.has("friction_angle_deg")) {
+    const double phi = m.number("friction_angle_deg", Range::non_negative, "degrees");
+    if (phi >= 90.0)
+      m.fail("friction_angle_deg", "expected a friction angle below 90 degrees, got " +
+                                       yaml::describe(*m.find("friction_angle_deg")));
+    b.friction_angle = phi * degree;
+  }
   b.moment_factor = m.number_or("moment_factor", Range::fraction, "", 1.0);
   b.same_body_only = m.boolean_or("same_body_only", true);
   return b;
@@ -614,10 +675,14 @@ spec::Scenario read_scenario(const Context& ctx, const YAML::Node& root) {
   Names names;
   s.materials = read_materials(ctx, top.at("materials"), top.path("materials"), names);
   std::vector<std::pair<std::string, std::string>> pairs;
+  PresetDamping preset_damping;
+  preset_damping.explicit_global = top.has("local_damping");
   for_each_mapping(top, "contacts", 0, [&](const MapReader& m) {
-    s.contacts.push_back(read_contact(m, names));
+    s.contacts.push_back(read_contact(m, names, preset_damping));
     check_unique_pair(m, pairs, {s.contacts.back().material_a, s.contacts.back().material_b});
   });
+  // Presets read as local damping set it unless the scenario gives its own value.
+  if (preset_damping.value && !preset_damping.explicit_global) s.local_damping = *preset_damping.value;
   pairs.clear();
   for_each_mapping(top, "bonds", 0, [&](const MapReader& m) {
     s.bonds.push_back(read_bond(m, names));

@@ -6,23 +6,25 @@ seed: 11
 domain: {lo: [-0.01, -0.01, -0.005], hi: [0.025, 0.025, 0.035]}
 gravity: [0, 0, 0]              # specimen scale: gravity is ~1e-6 of the stresses involved
 timestep: {safety: 0.8}
-# Table 1's "damping ratio 0.5" read as PFC local damping (the usual quasi-static setting). The
-# dashpot reading: --set local_damping=0 --set contacts.0.damping_normal=0.5 (and _shear, per pair).
-local_damping: 0.5
+# Table 1's "damping ratio 0.5" read as PFC local damping 0.5 (the presets' default
+# `damping_reading: local`, the usual quasi-static setting), which sets local_damping. The dashpot
+# reading: --set contacts.0.damping_reading=dashpot (and contacts.1, contacts.2).
 skin: 1.0e-4
+# The micro-properties are seed 002 Table 1 as named presets (scenarios/README.md, "Presets").
 materials:
-  - {name: rock, density: 2500}
+  - {name: rock, preset: seed002.ballast}          # density 2,500
   - {name: platen, density: 0}
   - {name: side, density: 0}
 contacts:
-  - {materials: [rock, rock], emod: 1.2e9, kratio: 1.0, friction: 0.28}
-  - {materials: [rock, platen], emod: 1.2e9, kratio: 1.0, friction: 0.28}
+  # E* 1.2e9, kratio 1, mu 0.28, damping ratio 0.5 (ballast-ballast and ballast-wall).
+  - {materials: [rock, rock], preset: seed002.ballast}
+  - {materials: [rock, platen], preset: seed002.ballast}
   # Frictionless side walls: they only hold the packing while it settles.
-  - {materials: [rock, side], emod: 1.2e9, kratio: 1.0, friction: 0.0}
+  - {materials: [rock, side], preset: seed002.ballast, friction: 0.0}
 bonds:
-  # Table 1: gap 2e-5 mm; same_body_only false because the specimen is one body of rock.
-  - {materials: [rock, rock], gap: 2.0e-8, radius_multiplier: 1.0, emod: 1.2e8, kratio: 1.0,
-     tensile_strength: 1.7e7, cohesion: 1.65e7, friction_angle_deg: 55, same_body_only: false}
+  # Gap 2e-5 mm, E*_bar 1.2e8, kratio 1, sigma_c 17 MPa, c 16.5 MPa, phi 55 deg, radius multiplier 1;
+  # same_body_only false because the specimen is one body of rock.
+  - {materials: [rock, rock], preset: seed002.ballast_bond, same_body_only: false}
 particles:
   # PFC's distribute: all spheres at once, overlapping; uniform radius 0.25-1.25 mm gives a solid
   # fraction of ~0.60 at 1,655 spheres (mean sphere volume 163 rmin^3).
