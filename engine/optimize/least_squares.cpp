@@ -315,6 +315,9 @@ LeastSquaresResult Solver::run() {
     const double rho = ok(k) ? (f(c) - f(k)) / predicted : -infinity;
     if (rho >= eta_expand) radius_ = std::min(max_radius, std::max(radius_, expand * s.norm()));
     else if (rho >= eta_accept) radius_ = std::max(shrink * radius_, s.norm());
+    // A failed step shrinks the region (as in DFO-GN); without it a poor model can propose the
+    // same rejected step forever.
+    else radius_ = std::min(shrink * radius_, s.norm());
     trim_points();
     if (rho < eta_accept && left() > 0) {
       const long bad = bad_point();

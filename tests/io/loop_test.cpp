@@ -1,0 +1,155 @@
+// The loop's logic on a model whose answer is known: the "simulation" is a closed-form stress-strain
+// law read from the scenario values (so the test runs in milliseconds), the data come from the same
+// law with an extra effect switched on and noise added, and that effect is not declared. The loop
+// must find structure in the declared model's residual, rank the hidden effect first, bring the
+// error down to the noise, and keep the base model when the data carry no extra effect.
+
+#include "io/input_error.hpp"
+#include "io/loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace ballast::io {
+namespace {
+
+const std::string scenario_file = std::string(BALLAST_SOURCE_DIR) + "/tests/io/data/column.yaml";
+constexpr double noise = 2.0e4;  // Pa
+
+// The stand-in for a DEM run: stress = E eps (1 + a eps / 0.01) + b c, with E the first contact's
+// modulus, a ("stiffening") the first contact's friction, b ("offset") the second contact's
+// friction times 1e6 Pa, and the condition c carried in local_damping.
+double law(double e, double a, double b, double c, double eps) { return e * eps * (1.0 + a * eps / 0.01) + 1e6 * b * c; }
+
+SimulatedRun closed_form(const spec::Scenario& sc) {
+  SimulatedRun run;
+  run.ok = true;
+  for (int k = 0; k <= 100; ++k) {
+    CurvePoint p;
+    p.strain = 0.02 * k / 100.0;
+    p.stress = law(*sc.contacts[0].emod, sc.contacts[0].friction, sc.contacts[1].friction, sc.local_damping, p.strain);
+    run.curve.push_back(p);
+  }
+  return run;
+}
+
+struct Files {
+  std::filesystem::path dir;
+  std::string loop;
+  double chi2_truth = 0.0;  ///< chi2 of the generating law on the training curves: the noise floor
+};
+
+Files write_case(const std::string& name, double a_true, double b_true) {
+  Files f;
+  f.dir = std::filesystem::temp_directory_path() / ("ballast_loop_test_" + name);
+  std::filesystem::remove_all(f.dir);
+  std::filesystem::create_directories(f.dir);
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> g(0.0, noise);
+  {
+    std::ofstream csv(f.dir / "data.csv");
+    csv << "# synthetic\ncondition,strain,stress\n";
+    for (double c : {0.1, 0.2, 0.3, 0.4, 0.5})
+      for (int k = 1; k <= 20; ++k) {
+        const double eps = 0.02 * k / 20.0;
+        const double e = g(rng);
+        csv << c << "," << eps << "," << law(2.0e8, a_true, b_true, c, eps) + e << "\n";
+        if (c < 0.45) f.chi2_truth += e * e / (noise * noise);
+      }
+  }
+  f.loop = (f.dir / "loop.yaml").string();
+  std::ofstream y(f.loop);
+  y << "scenario: " << scenario_file << "\n"
+    << "data: {file: data.csv, x: strain, y: stress, conditions: [condition], sigma: {absolute: " << noise << "}}\n"
+    << "bind: [{condition: condition, key: local_damping}]\n"
+    << "observable: {x: strain, y: stress}\n"
+    << "parameters: [{key: contacts.0.emod, lower: 5.0e7, upper: 1.0e9, log: true}]\n"
+    << "effects:\n"
+    << "  - {name: stiffening, signature: stiffening with strain,\n"
+    << "     parameters: [{key: contacts.0.friction, lower: 0, upper: 2, off: 0}]}\n"
+    << "  - {name: offset, signature: shift growing with the condition,\n"
+    << "     parameters: [{key: contacts.1.friction, lower: 0, upper: 1, off: 0}]}\n"
+    << "holdout: [{condition: 0.5}]\n"
+    << "optimizer: {max_evaluations: 30}\n";
+  return f;
+}
+
+LoopResult run_case(const Files& f) {
+  const LoopConfig config = read_loop_config(f.loop);
+  const MeasuredData data = select_curves(read_csv(config.data), config.selection);
+  // The column scenario's contacts have friction 0.5; the loop's overrides set them per variant,
+  // so reset them to 'off' for the declared model.
+  LoopConfig c = config;
+  c.overrides = {"contacts.0.friction=0", "contacts.1.friction=0"};
+  return run_loop(c, data, closed_form, (f.dir / "runs").string(), {});
+}
+
+TEST(Loop, NamesTheHiddenStiffeningAndBringsTheErrorToTheNoise) {
+  const Files f = write_case("stiffening", 0.6, 0.0);
+  const LoopResult r = run_case(f);
+  EXPECT_TRUE(r.base.train_diagnosis.structured);
+  ASSERT_FALSE(r.ranking.empty());
+  EXPECT_EQ(r.ranking[0].name, "stiffening");
+  ASSERT_GE(r.chosen, 0);
+  const LoopModel& m = r.chosen_model();
+  EXPECT_EQ(m.name, "stiffening");
+  // Down to the noise: no worse than the generating law itself, and not much better (2 parameters
+  // can absorb about 2 units of chi2).
+  EXPECT_LT(m.chi2_train, 1.01 * f.chi2_truth);
+  EXPECT_GT(m.chi2_train, f.chi2_truth - 10.0);
+  EXPECT_LT(m.chi2_holdout, 0.05 * r.base.chi2_holdout);
+  EXPECT_NEAR(m.values(0) / 2.0e8, 1.0, 0.02);
+  EXPECT_NEAR(m.values(1), 0.6, 0.05);
+  EXPECT_FALSE(m.train_diagnosis.structured);
+  write_loop_report(f.dir.string(), read_loop_config(f.loop), r);
+  EXPECT_TRUE(std::filesystem::exists(f.dir / "loop.md"));
+  std::filesystem::remove_all(f.dir);
+}
+
+TEST(Loop, NamesAConditionDependentEffect) {
+  const Files f = write_case("offset", 0.0, 0.2);
+  const LoopResult r = run_case(f);
+  ASSERT_GE(r.chosen, 0);
+  EXPECT_EQ(r.chosen_model().name, "offset");
+  EXPECT_NEAR(r.chosen_model().values(1), 0.2, 0.02);
+  std::filesystem::remove_all(f.dir);
+}
+
+TEST(Loop, KeepsTheDeclaredModelWhenTheDataCarryNoEffect) {
+  const Files f = write_case("none", 0.0, 0.0);
+  const LoopResult r = run_case(f);
+  EXPECT_FALSE(r.base.train_diagnosis.structured);
+  EXPECT_LT(r.chosen, 0);
+  EXPECT_LT(r.base.chi2_train, 1.01 * f.chi2_truth);
+  std::filesystem::remove_all(f.dir);
+}
+
+TEST(Loop, BadLoopFilesNameTheKey) {
+  const Files f = write_case("bad", 0.0, 0.0);
+  std::ifstream in(f.loop);
+  std::stringstream text;
+  text << in.rdbuf();
+  auto expect = [&](const std::string& from, const std::string& to, const std::string& key) {
+    std::string t = text.str();
+    t.replace(t.find(from), from.size(), to);
+    std::ofstream(f.loop) << t;
+    try {
+      (void)read_loop_config(f.loop);
+      ADD_FAILURE() << "no error for " << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_GT(e.line(), 0) << e.what();
+    }
+  };
+  expect("condition, key: local_damping", "temperature, key: local_damping", "bind[0].condition");
+  expect("lower: 5.0e7, upper: 1.0e9", "lower: 5.0e9, upper: 1.0e9", "parameters[0].upper");
+  expect("lower: 0, upper: 2, off: 0", "lower: 0, upper: 2, off: 3", "effects[0].parameters[0].off");
+  std::filesystem::remove_all(f.dir);
+}
+
+}  // namespace
+}  // namespace ballast::io
