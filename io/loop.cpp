@@ -122,7 +122,7 @@ class Evaluator {
     SimulatedRun run;
     try {
       const spec::Scenario sc = load_scenario(config_.scenario, overrides);
-      run = simulate_(sc);
+      run = simulate_(sc, cache_dir_.empty() ? std::string() : cache_dir_ + "/" + key);
     } catch (const std::exception& e) {
       run.ok = false;
       run.error = e.what();

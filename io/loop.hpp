@@ -78,9 +78,10 @@ struct SimulatedRun {
   SpecimenResult result;
 };
 
-/// Runs a scenario (with the overrides already applied) and returns its measure curve. The
-/// command line passes one that runs on all MPI ranks; tests pass a serial one.
-using Simulate = std::function<SimulatedRun(const spec::Scenario&)>;
+/// Runs a scenario (with the overrides already applied) and returns its measure curve; `run_dir`
+/// is where its output files may go (empty: nowhere). The command line passes one that runs on
+/// all MPI ranks; tests pass a serial one.
+using Simulate = std::function<SimulatedRun(const spec::Scenario&, const std::string& run_dir)>;
 
 /// One calibrated model: the base, or the base with one effect.
 struct LoopModel {

@@ -25,7 +25,7 @@ constexpr double noise = 2.0e4;  // Pa
 // friction times 1e6 Pa, and the condition c carried in local_damping.
 double law(double e, double a, double b, double c, double eps) { return e * eps * (1.0 + a * eps / 0.01) + 1e6 * b * c; }
 
-SimulatedRun closed_form(const spec::Scenario& sc) {
+SimulatedRun closed_form(const spec::Scenario& sc, const std::string&) {
   SimulatedRun run;
   run.ok = true;
   for (int k = 0; k <= 100; ++k) {
