@@ -44,6 +44,7 @@ double column_value(const CurvePoint& p, const std::string& name) {
   if (name == "time") return p.time;
   if (name == "step") return static_cast<double>(p.step);
   if (name == "bonds_broken") return static_cast<double>(p.bonds_broken);
+  if (name == "cycle") return static_cast<double>(p.cycle);
   throw std::invalid_argument("unknown measure.csv column '" + name + "'");
 }
 

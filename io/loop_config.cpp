@@ -119,7 +119,7 @@ LoopConfig parse(const Context& ctx, const YAML::Node& root) {
     auto& o = c.observable;
     o.metric = m.string_or("metric", "");
     if (!o.metric.empty() && (m.has("x") || m.has("y"))) m.fail("metric", "give either a metric or x and y columns, not both");
-    const std::vector<std::string> columns{"step", "time", "displacement", "strain", "force", "stress", "bonds_broken"};
+    const std::vector<std::string> columns{"step", "time", "displacement", "strain", "force", "stress", "bonds_broken", "cycle"};
     if (m.has("x")) o.x = columns[m.choice("x", columns)];
     if (m.has("y")) o.y = columns[m.choice("y", columns)];
     if (!o.metric.empty()) {

@@ -24,10 +24,11 @@ void write_measure(const std::filesystem::path& dir, const spec::Scenario& scena
   {
     std::FILE* f = std::fopen((dir / "measure.csv").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + (dir / "measure.csv").string());
-    std::fprintf(f, "step,time,displacement,strain,force,stress,bonds_broken\n");
+    std::fprintf(f, "step,time,displacement,strain,force,stress,bonds_broken,cycle\n");
     for (const auto& p : curve)
-      std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%lld\n", static_cast<long long>(p.step), p.time,
-                   p.displacement, p.strain, p.force, p.stress, static_cast<long long>(p.bonds_broken));
+      std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%lld,%lld\n", static_cast<long long>(p.step), p.time,
+                   p.displacement, p.strain, p.force, p.stress, static_cast<long long>(p.bonds_broken),
+                   static_cast<long long>(p.cycle));
     std::fclose(f);
   }
   const SpecimenResult& r = probe.result();
@@ -48,7 +49,10 @@ void write_measure(const std::filesystem::path& dir, const spec::Scenario& scena
 
 std::string measure_summary(const SpecimenResult& r) {
   char line[256];
-  if (r.test == "point_load") {
+  if (r.test == "cyclic") {
+    std::snprintf(line, sizeof line, "cyclic: %lld cycles, permanent strain %.4g %%, %lld bonds broken",
+                  static_cast<long long>(r.cycles), r.final_strain * 100.0, static_cast<long long>(r.bonds_broken_total));
+  } else if (r.test == "point_load") {
     std::snprintf(line, sizeof line, "point load: peak force %.4g kN at %.4g mm, Is = %.4g kPa, %lld bonds broken",
                   r.peak_force * 1e-3, r.displacement_at_peak * 1e3, r.point_load_index * 1e-3,
                   static_cast<long long>(r.bonds_broken_total));

@@ -648,10 +648,10 @@ void read_measure(const MapReader& top, const Names& names, const std::vector<st
                   spec::Scenario& s) {
   if (!top.has("measure")) return;
   const MapReader m(top.ctx(), top.at("measure"), top.path("measure"));
-  m.allow({"test", "stage", "axis", "force", "gauge", "length", "area", "diameter", "modulus_range"},
+  m.allow({"test", "stage", "axis", "force", "gauge", "length", "area", "diameter", "modulus_range", "frequency"},
           "the measure block");
   spec::Measure out;
-  const std::vector<std::string> tests{"compression", "tension", "point_load"};
+  const std::vector<std::string> tests{"compression", "tension", "point_load", "cyclic"};
   out.test = static_cast<spec::Measure::Test>(m.choice("test", tests));
   out.stage = read_reference(m.ctx(), m.at("stage"), m.path("stage"), stage_names, "stage");
   out.axis = m.direction_or("axis", Vec3::UnitZ());
@@ -676,6 +676,9 @@ void read_measure(const MapReader& top, const Names& names, const std::vector<st
   out.diameter = m.number_or("diameter", Range::positive, "m", 0.0);
   if (out.test == spec::Measure::Test::point_load && out.diameter <= 0.0)
     m.fail("diameter", "a point-load test needs the equivalent diameter De (Is = P / De^2), in m");
+  out.frequency = m.number_or("frequency", Range::positive, "Hz", 0.0);
+  if (out.test == spec::Measure::Test::cyclic && out.frequency <= 0.0)
+    m.fail("frequency", "a cyclic test needs the load frequency in Hz (one point is kept per cycle)");
   if (out.test != spec::Measure::Test::point_load && out.area <= 0.0)
     m.fail("area", "a compression or tension test needs the cross-section area for the stress, in m^2");
   if (m.has("modulus_range")) {

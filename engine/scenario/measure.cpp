@@ -13,6 +13,7 @@ const char* test_name(spec::Measure::Test t) {
     case spec::Measure::Test::compression: return "compression";
     case spec::Measure::Test::tension: return "tension";
     case spec::Measure::Test::point_load: return "point_load";
+    case spec::Measure::Test::cyclic: return "cyclic";
   }
   return "?";
 }
@@ -77,6 +78,8 @@ std::vector<std::pair<std::string, double>> SpecimenResult::metrics() const {
           {"point_load_index", point_load_index},
           {"final_stress", final_stress},
           {"final_force", final_force},
+          {"final_strain", final_strain},
+          {"cycles", static_cast<double>(cycles)},
           {"bonds_broken_at_peak", static_cast<double>(bonds_broken_at_peak)},
           {"bonds_broken_total", static_cast<double>(bonds_broken_total)},
           {"points", static_cast<double>(points)}};
@@ -100,9 +103,11 @@ SpecimenResult analyse_curve(const spec::Measure& m, const std::vector<CurvePoin
   r.bonds_broken_total = curve.back().bonds_broken - curve.front().bonds_broken;
   r.final_stress = curve.back().stress;
   r.final_force = curve.back().force;
+  r.final_strain = curve.back().strain;
+  r.cycles = curve.back().cycle;
   if (m.test == spec::Measure::Test::point_load && m.diameter > 0.0)
     r.point_load_index = p.force / (m.diameter * m.diameter);
-  if (m.area > 0.0 && p.stress > 0.0) {
+  if (m.area > 0.0 && p.stress > 0.0 && m.test != spec::Measure::Test::cyclic) {
     const double e_lo = strain_at_level(curve, peak, m.modulus_lo * p.stress);
     const double e_hi = strain_at_level(curve, peak, m.modulus_hi * p.stress);
     if (std::isfinite(e_lo) && std::isfinite(e_hi) && e_hi > e_lo)
@@ -145,6 +150,7 @@ void SpecimenProbe::stage_started(const System& system, const StageProgress& pro
   if (!recording_) return;
   curve_.clear();
   finished_ = false;
+  last_cycle_ = 0;
   start_separation_ = separation(system);
   length_ = measure_.length ? *measure_.length : std::abs(start_separation_);
   if (!(length_ > 0.0))
@@ -152,9 +158,18 @@ void SpecimenProbe::stage_started(const System& system, const StageProgress& pro
                                 measure_.gauge[1] + "' have no separation along the axis; give measure.length");
 }
 
-void SpecimenProbe::step_done(const System& system, const StageProgress&) {
+void SpecimenProbe::step_done(const System& system, const StageProgress& progress) {
   if (!recording_) return;
+  std::int64_t cycle = 0;
+  if (measure_.test == spec::Measure::Test::cyclic) {
+    // One point per cycle, at the load minimum of the servo target mean + A sin(2 pi f t) (t from
+    // the stage start): t = (k - 1/4) / f for cycle k. There the deformation is the permanent part.
+    cycle = static_cast<std::int64_t>(std::floor((system.time - progress.start_time) * measure_.frequency + 0.25 + 1e-9));
+    if (cycle <= last_cycle_) return;
+    last_cycle_ = cycle;
+  }
   CurvePoint p;
+  p.cycle = cycle;
   p.step = system.step;
   p.time = system.time;
   const double change = separation(system) - start_separation_;

@@ -20,6 +20,7 @@ struct CurvePoint {
   double force = 0.0;         ///< mean axial force magnitude on the force members, N
   double stress = 0.0;        ///< force / area, Pa (0 without an area)
   std::int64_t bonds_broken = 0;  ///< bonds broken since the run started, all ranks
+  std::int64_t cycle = 0;         ///< cyclic tests: cycles completed (0 for the others)
 };
 
 /// The numbers of one specimen test, as a lab would report them.
@@ -32,6 +33,8 @@ struct SpecimenResult {
   double displacement_at_peak = 0.0;  ///< m
   double modulus = 0.0;           ///< secant between the stated fractions of the peak, Pa (0: n/a)
   double point_load_index = 0.0;  ///< Is = P / De^2, Pa (point load only)
+  double final_strain = 0.0;      ///< strain at the last point (cyclic: the permanent strain)
+  std::int64_t cycles = 0;        ///< cyclic: cycles completed
   double final_stress = 0.0;      ///< Pa
   double final_force = 0.0;       ///< N
   std::int64_t bonds_broken_at_peak = 0;
@@ -79,6 +82,7 @@ class SpecimenProbe final : public RunObserver {
   std::array<Member, 2> gauge_{};
   bool recording_ = false, finished_ = false;
   double start_separation_ = 0.0, length_ = 0.0;
+  std::int64_t last_cycle_ = 0;
   std::vector<CurvePoint> curve_;
   SpecimenResult result_;
 };

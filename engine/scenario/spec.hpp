@@ -234,7 +234,7 @@ struct Stage {
 /// The laboratory test a scenario performs, so a run reports its curve and its numbers (UCS,
 /// tensile strip, point load). The force and gauge members name walls (or sphere groups).
 struct Measure {
-  enum class Test { compression, tension, point_load };
+  enum class Test { compression, tension, point_load, cyclic };
   Test test = Test::compression;
   std::string stage;                  ///< the stage whose curve is recorded
   Vec3 axis = Vec3::UnitZ();          ///< loading axis (unit; its sign does not matter)
@@ -244,6 +244,7 @@ struct Measure {
   double area = 0.0;                  ///< cross-section for stress, m^2 (compression, tension)
   double diameter = 0.0;              ///< point load: equivalent diameter De, m (Is = P / De^2)
   double modulus_lo = 0.1, modulus_hi = 0.5;  ///< secant modulus between these fractions of the peak
+  double frequency = 0.0;  ///< cyclic: load frequency, Hz; one point is kept at the end of each cycle
 };
 
 /// Time-step control: the step comes from the model unless fixed.

@@ -112,3 +112,44 @@ TEST(MeasureProbe, BadBlocksNameTheKey) {
 
 }  // namespace
 }  // namespace ballast::io
+
+namespace ballast::io {
+namespace {
+
+TEST(MeasureProbe, CyclicTestKeepsOnePointPerCycleAtTheLoadMinimum) {
+  // The top platen servos the column to F(t) = 2 N + 1 N sin(2 pi 100 t): at each cycle's load
+  // minimum the column carries 1 N and is shortened by 1 N / k.
+  std::string text = column;
+  const auto stage = text.find("stages:");
+  const auto measure = text.find("measure:");
+  text = text.substr(0, stage) + R"(stages:
+  - name: cycle
+    duration: 0.0305
+    wall_motion:
+      top: {type: servo, direction: [0, 0, -1], target_force: 2.0, cyclic_amplitude: 1.0, cyclic_frequency: 100, gain: 1.0}
+measure: {test: cyclic, stage: cycle, frequency: 100, force: [top, bottom], gauge: [top, bottom], area: 1.0e-6}
+)";
+  (void)measure;
+  const spec::Scenario sc = parse_scenario(text, "/cases/column_cyclic.yaml", {});
+  System sys;
+  build_system(sc, sys);
+  SpecimenProbe probe(sc, sys);
+  ScenarioRunner runner(sc, sys);
+  runner.prepare();
+  runner.run(probe);
+  const auto& c = probe.curve();
+  ASSERT_EQ(c.size(), 3u);  // minima at 7.5, 17.5 and 27.5 ms
+  const double k_wall = pi * radius * emod, k_pair = 0.5 * pi * radius * emod;
+  const double k = 1.0 / (2.0 / k_wall + 1.0 / k_pair);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(c[i].cycle, static_cast<std::int64_t>(i + 1));
+    EXPECT_NEAR(c[i].time, (static_cast<double>(i) + 0.75) / 100.0, 2e-5);
+    EXPECT_NEAR(c[i].force, 1.0, 0.05);
+    EXPECT_NEAR(c[i].displacement, 1.0 / k, 0.05 / k);
+  }
+  EXPECT_EQ(probe.result().cycles, 3);
+  EXPECT_NEAR(probe.result().final_strain, c.back().strain, 0.0);
+}
+
+}  // namespace
+}  // namespace ballast::io
