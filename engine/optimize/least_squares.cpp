@@ -30,8 +30,6 @@ constexpr double max_radius = 0.5;
 constexpr double far_factor = 2.0;
 // Smallest singular value of the scaled displacements below which the model points are degenerate.
 constexpr double poised_threshold = 0.1;
-// Radius (unit cube) of the neighbourhood whose points fit the covariance Jacobian.
-constexpr double jacobian_radius = 0.05;
 
 /// Points around a centre in [0, 1]^n along the columns of `directions`, at distance `radius`,
 /// flipped (or clamped) to stay in the box.
@@ -127,6 +125,11 @@ class Solver {
   [[nodiscard]] Vec geometry_point(long drop) const;
   void restart();
   void finish();
+  /// True if an evaluation lies (almost) at u: evaluating it again would teach the model nothing.
+  [[nodiscard]] bool known(const Vec& u) const;
+  /// After an unsuccessful iteration: replace a badly placed model point, or shrink the radius
+  /// (also after max_geometry_fixes replacements in a row, so noise cannot stall the method).
+  void improve_or_shrink();
 
   const ParameterSpace& space_;
   const BatchResidualFunction& f_;
@@ -139,8 +142,33 @@ class Solver {
   std::vector<std::size_t> points_;   ///< model points (history indices), centre included
   std::size_t centre_ = 0;
   double radius_ = 0.1;
+  int fixes_ = 0;  ///< geometry replacements since the last success or shrink
   LeastSquaresResult result_;
 };
+
+constexpr int max_geometry_fixes = 2;
+
+bool Solver::known(const Vec& u) const {
+  for (const auto& v : unit_)
+    if ((v - u).norm() <= 1e-3 * radius_) return true;
+  return false;
+}
+
+void Solver::improve_or_shrink() {
+  const long bad = bad_point();
+  if (bad != -1 && fixes_ < max_geometry_fixes && left() > 0) {
+    const Vec g = geometry_point(bad);
+    if (!known(g)) {
+      ++fixes_;
+      const auto k = evaluate({g}).front();
+      if (bad >= 0) points_.erase(points_.begin() + bad);
+      points_.push_back(k);
+      return;
+    }
+  }
+  radius_ *= shrink;
+  fixes_ = 0;
+}
 
 std::vector<std::size_t> Solver::evaluate(const std::vector<Vec>& us) {
   std::vector<Vec> xs;
@@ -241,9 +269,21 @@ Vec Solver::geometry_point(long drop) const {
     // kept displacements do not span.
     q = svd.matrixU().col(n_ - 1);
   }
+  // Not where an evaluation already failed: try the opposite side, then half the distance.
+  auto failed_near = [&](const Vec& p) {
+    for (std::size_t k = 0; k < unit_.size(); ++k)
+      if (!ok(k) && (unit_[k] - p).norm() < 0.5 * radius_) return true;
+    return false;
+  };
   Mat dir(n_, 1);
   dir.col(0) = q;
-  return points_along(unit_[centre_], dir, radius_).front();
+  Vec p = points_along(unit_[centre_], dir, radius_).front();
+  if (failed_near(p)) {
+    dir.col(0) = -q;
+    p = points_along(unit_[centre_], dir, radius_).front();
+  }
+  if (failed_near(p)) p = points_along(unit_[centre_], dir, 0.5 * radius_).front();
+  return p;
 }
 
 void Solver::restart() {
@@ -298,34 +338,21 @@ LeastSquaresResult Solver::run() {
     const Mat jac = model_jacobian();
     const Vec s = box_trust_step(jac, r, unit_[c], radius_);
     const double predicted = r.squaredNorm() - (r + jac * s).squaredNorm();
-    if (!(predicted > 1e-14 * std::max(r.squaredNorm(), 1e-300)) || s.norm() < 1e-3 * radius_) {
-      // No predicted progress: the model is poor (geometry) or the centre is optimal at this scale.
-      const long bad = bad_point();
-      if (bad == -1) {
-        radius_ *= shrink;
-      } else {
-        const auto k = evaluate({geometry_point(bad)}).front();
-        if (bad >= 0) points_.erase(points_.begin() + bad);
-        points_.push_back(k);
-      }
+    const Vec trial = unit_[c] + s;
+    if (!(predicted > 1e-14 * std::max(r.squaredNorm(), 1e-300)) || s.norm() < 1e-3 * radius_ || known(trial)) {
+      // No predicted progress, or a point already evaluated: the model is poor (geometry) or the
+      // centre is optimal at this scale.
+      improve_or_shrink();
       continue;
     }
-    const auto k = evaluate({Vec(unit_[c] + s)}).front();
+    const auto k = evaluate({trial}).front();
     points_.push_back(k);
     const double rho = ok(k) ? (f(c) - f(k)) / predicted : -infinity;
     if (rho >= eta_expand) radius_ = std::min(max_radius, std::max(radius_, expand * s.norm()));
     else if (rho >= eta_accept) radius_ = std::max(shrink * radius_, s.norm());
+    if (rho >= eta_accept) fixes_ = 0;
     trim_points();
-    if (rho < eta_accept && left() > 0) {
-      const long bad = bad_point();
-      if (bad == -1) {
-        radius_ *= shrink;
-      } else {
-        const auto g = evaluate({geometry_point(bad)}).front();
-        if (bad >= 0) points_.erase(points_.begin() + bad);
-        points_.push_back(g);
-      }
-    }
+    if (rho < eta_accept && left() > 0) improve_or_shrink();
   }
   finish();
   return result_;
@@ -339,26 +366,28 @@ void Solver::finish() {
   result_.residuals = best.residuals;
   if (!best.ok) return;
   // Jacobian for the covariance: a linear regression (with intercept, to average noise) over the
-  // points near the best one; at least the n + 1 nearest.
+  // points near the best one, at least the n + 1 nearest, in physical coordinates (scaled by
+  // dx/du at the best point for conditioning): a residual linear in x gets its exact Jacobian
+  // however far the points are, and power laws get a far smaller secant error than in log space.
   std::vector<std::pair<double, std::size_t>> near;
   for (std::size_t k = 0; k < result_.history.size(); ++k)
     if (ok(k)) near.emplace_back((unit_[k] - unit_[centre_]).norm(), k);
   std::sort(near.begin(), near.end());
   std::size_t count = 0;
-  while (count < near.size() && (count < static_cast<std::size_t>(n_) + 1 || near[count].first <= jacobian_radius))
+  while (count < near.size() && (count < static_cast<std::size_t>(n_) + 1 || near[count].first <= o_.jacobian_radius))
     ++count;
+  const Vec dxdu = space_.scale_at(unit_[centre_]);
   Mat a(static_cast<Index>(count), n_ + 1);
   Mat y(static_cast<Index>(count), m_);
   for (std::size_t i = 0; i < count; ++i) {
     const auto k = near[i].second;
     a(static_cast<Index>(i), 0) = 1.0;
-    a.row(static_cast<Index>(i)).tail(n_) = (unit_[k] - unit_[centre_]).transpose();
+    a.row(static_cast<Index>(i)).tail(n_) = (result_.history[k].x - best.x).cwiseQuotient(dxdu).transpose();
     y.row(static_cast<Index>(i)) = result_.history[k].residuals.transpose();
   }
   const Mat coef = a.completeOrthogonalDecomposition().solve(y);  // (n + 1) x m
-  const Mat jac_unit = coef.bottomRows(n_).transpose();
-  const Vec dxdu = space_.scale_at(unit_[centre_]);
-  result_.jacobian = jac_unit * dxdu.cwiseInverse().asDiagonal();
+  const Mat jac_scaled = coef.bottomRows(n_).transpose();
+  result_.jacobian = jac_scaled * dxdu.cwiseInverse().asDiagonal();
   const Index dof = m_ - n_;
   result_.residual_variance =
       o_.scale == ResidualScale::estimated && dof > 0 ? best.objective / static_cast<double>(dof) : 1.0;

@@ -42,6 +42,9 @@ struct LeastSquaresOptions {
   double min_radius = 1e-3;      ///< converged (or restart) when the radius falls below this
   int max_restarts = 1;          ///< restarts from the best point with a fresh model
   double stop_objective = 0.0;   ///< stop as soon as |r|^2 <= this
+  /// Points within this distance (unit cube) of the best, and at least n + 1, fit the Jacobian of
+  /// the covariance by linear regression (wider averages more noise, narrower less curvature).
+  double jacobian_radius = 0.05;
   ResidualScale scale = ResidualScale::unit;
 };
 

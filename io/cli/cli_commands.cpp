@@ -1,9 +1,12 @@
 #include "cli_commands.hpp"
 
+#include "io/cli/run_scenario.hpp"
+
 #include "decomposition/mpi_halo.hpp"
 #include "decomposition/mpi_reducer.hpp"
 #include "engine/scenario/builder.hpp"
 #include "engine/scenario/runner.hpp"
+#include "io/calibrate.hpp"
 #include "io/input_error.hpp"
 #include "io/measure_output.hpp"
 #include "io/run_output.hpp"
@@ -29,6 +32,7 @@ constexpr const char* usage_text =
     "              [--restart RUN_DIR/snapshots/step_NNNNNNNNN]\n"
     "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
     "  ballast merge RUN_DIR [--overwrite]\n"
+    "  ballast calibrate CALIBRATION.yaml [--output DIR] [--overwrite] [--quiet]\n"
     "  ballast version\n"
     "\n"
     "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
@@ -39,6 +43,9 @@ constexpr const char* usage_text =
     "             the 1-vs-N-rank tolerance\n"
     "  --overwrite  replace the files of an earlier run in the output directory (merge: earlier\n"
     "             merged files)\n"
+    "  calibrate  searches the calibration file's scenario parameters to hit its measure targets;\n"
+    "             every evaluation is a full run (on all ranks), cached in DIR/runs/ (a rerun with\n"
+    "             --overwrite reuses them); writes DIR/calibration.csv, result.md, result.json\n"
     "  merge      checks the per-rank snapshots of RUN_DIR/snapshots and writes one file per step\n"
     "             (and an XDMF file for ParaView) to RUN_DIR/merged\n";
 
@@ -107,99 +114,18 @@ int run_check(const std::vector<std::string>& args) {
 
 int run_run(const std::vector<std::string>& args) {
   const Options o = parse_options(args, true);
-  const mpi::MpiReducer world;
   const spec::Scenario sc = load(o);
-  System system;
-  build(sc, system);
-  mpi::DecompositionSettings ds;
-  ds.method = sc.decomposition.method == spec::Decomposition::Method::metis ? mpi::PartitionMethod::metis
-                                                                           : mpi::PartitionMethod::bisection;
-  ds.rebalance_threshold = sc.decomposition.rebalance_threshold;
-  ds.rebalance_every = static_cast<int>(sc.decomposition.rebalance_every);
-  mpi::MpiHalo halo(MPI_COMM_WORLD, ds);
-  system.set_halo(&halo);
-  const std::string dir = o.output.empty() ? sc.output.directory : o.output;
-  if (!o.restart.empty()) {
-    // --overwrite would delete the snapshots being restarted from.
-    std::error_code ec;
-    const auto from = std::filesystem::weakly_canonical(o.restart, ec);
-    const auto out = std::filesystem::weakly_canonical(dir, ec);
-    const auto rel = from.lexically_relative(out);
-    if (!rel.empty() && rel.native().rfind("..", 0) != 0)
-      throw std::invalid_argument("--restart " + o.restart + " lies inside the output directory " + dir +
-                                  "; write the continued run elsewhere with --output DIR");
-  }
-  // Checked on rank 0 and agreed by all: a refusal on rank 0 alone would leave the others waiting.
-  std::string refused;
-  if (world.rank() == 0) {
-    try {
-      io::prepare_output_directory(dir, o.overwrite);
-    } catch (const std::exception& e) {
-      refused = e.what();
-    }
-  }
-  if (world.any(!refused.empty())) throw std::runtime_error(world.rank() == 0 ? refused : "output directory refused by rank 0");
-
-  ScenarioRunner runner(sc, system);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  runner.watch_stop_flag(&stop_signal);
-  io::RunOutput output(sc, dir, o.quiet);
-  io::SnapshotWriter snapshots(sc, dir, o.overwrite, o.quiet);
-  io::ObserverFanOut observers;
-  observers.add(output);
-  observers.add(snapshots);
-  std::unique_ptr<SpecimenProbe> probe;
-  if (sc.measure) {
-    try {
-      probe = std::make_unique<SpecimenProbe>(sc, system);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(sc.source_file + ": " + e.what());
-    }
-    observers.add(*probe);
-  }
-  if (o.restart.empty()) {
-    runner.prepare();
-    runner.run(observers);
-  } else {
-    RestoredState state;
-    ResumePoint at;
-    std::string failure;
-    try {
-      io::read_restart(o.restart, world.rank(), world.size(), sc, state, at);
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
-    if (world.any(!failure.empty())) throw std::runtime_error(failure.empty() ? "restart failed on another rank" : failure);
-    system.restore(state);
-    if (world.rank() == 0 && !o.quiet)
-      std::printf("restart: from %s at step %lld, stage %zu ('%s') after %lld of its steps\n", o.restart.c_str(),
-                  static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),
-                  static_cast<long long>(at.progress.steps));
-    runner.resume(observers, at);
-  }
-  if (probe && world.rank() == 0) {
-    io::write_measure(dir, sc, *probe);
-    if (!o.quiet)
-      std::printf("measure: %s%s -> %s/measure.csv, result.json\n", io::measure_summary(probe->result()).c_str(),
-                  probe->finished() ? "" : " (stage not finished)", dir.c_str());
-  }
-  // Communication per rank (collective), for the weak-scaling check and the summary.
-  const auto& hs = halo.stats();
-  const double steps = std::max<double>(1.0, static_cast<double>(system.step));
-  const double bytes = static_cast<double>(hs.ghost_bytes + hs.exchange_bytes) / steps;
-  const double bytes_max = world.max(bytes);
-  const double bytes_min = world.min(bytes);
-  const double owned_max = world.max(static_cast<double>(system.particles.n_owned));
-  const double owned_min = world.min(static_cast<double>(system.particles.n_owned));
-  if (world.rank() == 0 && !o.quiet) {
-    std::printf("decomposition: %d rank(s), %lld exchanges, %lld repartitions, work imbalance %.3f, owned spheres "
-                "%.0f..%.0f per rank, %lld spheres migrated by rank 0, sent %.4g..%.4g bytes/step per rank\n",
-                world.size(), static_cast<long long>(hs.exchanges), static_cast<long long>(hs.repartitions),
-                hs.imbalance, owned_min, owned_max, static_cast<long long>(hs.migrated), bytes_min, bytes_max);
-  }
-  if (runner.stopped()) {
-    std::fprintf(stderr, "ballast: stopped by signal at step %lld\n", static_cast<long long>(system.step));
+  RunRequest req;
+  req.directory = o.output.empty() ? sc.output.directory : o.output;
+  req.overwrite = o.overwrite;
+  req.quiet = o.quiet;
+  req.restart = o.restart;
+  req.stop_flag = &stop_signal;
+  const RunReport report = run_scenario(sc, req);
+  if (report.stopped) {
+    std::fprintf(stderr, "ballast: stopped by signal at step %lld\n", static_cast<long long>(report.step));
     return 130;
   }
   return 0;
@@ -228,6 +154,60 @@ int run_merge(const std::vector<std::string>& args) {
   return report.problems.empty() ? 0 : 1;
 }
 
+/// `ballast calibrate CALIBRATION.yaml`: every evaluation is an in-process run on all ranks.
+int run_calibrate(const std::vector<std::string>& args) {
+  std::string file;
+  io::CalibrationSettings settings;
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--overwrite") settings.overwrite = true;
+    else if (a == "--quiet") settings.quiet = true;
+    else if (a == "--output") {
+      if (k + 1 >= args.size()) throw std::invalid_argument("--output needs a value");
+      settings.output = args[++k];
+    } else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
+    else if (file.empty()) file = a;
+    else throw std::invalid_argument("more than one calibration file given");
+  }
+  if (file.empty()) throw std::invalid_argument(std::string("no calibration file given\n") + usage_text);
+  const mpi::MpiReducer world;
+  const io::Calibration cal = io::load_calibration(file);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const io::ScenarioEvaluator evaluate = [](const spec::Scenario& sc, const std::string& run_dir) {
+    RunRequest req;
+    req.directory = run_dir;
+    req.overwrite = true;  // an unfinished run left by an interrupted calibration is redone
+    req.quiet = true;
+    req.stop_flag = &stop_signal;
+    const RunReport report = run_scenario(sc, req);
+    io::ScenarioOutcome out;
+    out.stopped = report.stopped;
+    out.metrics = report.metrics;
+    out.ok = report.measured && report.measure_complete && !report.stopped;
+    if (!report.measure_complete) out.failure = "the measured stage did not finish";
+    return out;
+  };
+  const io::CalibrationOutcome result = io::calibrate(cal, settings, world, evaluate);
+  if (result.stopped) {
+    std::fprintf(stderr, "ballast: calibration stopped by signal\n");
+    return 130;
+  }
+  if (world.rank() == 0 && !settings.quiet) {
+    const std::string dir = settings.output.empty() ? cal.output : settings.output;
+    std::printf("calibrate: %s after %zu evaluations (%d cached, %d failed), objective %.4g\n",
+                result.fit.stop_reason.c_str(), result.fit.history.size(), result.cached, result.failed,
+                result.fit.objective);
+    for (std::size_t i = 0; i < cal.parameters.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      std::printf("  %s = %.4g +- %.2g\n", cal.parameters[i].name.c_str(), result.fit.best[k],
+                  result.fit.standard_error[k]);
+    }
+    std::printf("  -> %s/result.md, result.json, calibration.csv\n", dir.c_str());
+  }
+  return result.fit.best.size() > 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args) {
@@ -243,6 +223,7 @@ int dispatch(const std::vector<std::string>& args) {
     if (args[0] == "run") return run_run(args);
     if (args[0] == "check") return run_check(args);
     if (args[0] == "merge") return run_merge(args);
+    if (args[0] == "calibrate") return run_calibrate(args);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "ballast: %s\n", e.what());
     return 2;

@@ -177,6 +177,8 @@ TEST(LeastSquares, ExponentialFitUncertaintyMatchesAnalyticJacobian) {
   LeastSquaresOptions o;
   o.max_evaluations = 80;
   o.min_radius = 1e-6;
+  // The residuals are smooth (no evaluation noise): a narrow neighbourhood for the Jacobian.
+  o.jacobian_radius = 0.005;
   const auto res = minimize_least_squares(space, f, o);
   const double amp = res.best[0], k = res.best[1];
   Eigen::MatrixXd jac(m, 2);  // d r / d(A, k)

@@ -1,0 +1,143 @@
+#include "io/cli/run_scenario.hpp"
+
+#include "decomposition/mpi_halo.hpp"
+#include "decomposition/mpi_reducer.hpp"
+#include "engine/scenario/builder.hpp"
+#include "engine/scenario/measure.hpp"
+#include "engine/scenario/runner.hpp"
+#include "engine/system/system_state.hpp"
+#include "io/measure_output.hpp"
+#include "io/run_output.hpp"
+#include "io/snapshot.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+namespace ballast::cli {
+namespace {
+
+/// Builds the system, reporting builder errors against the scenario file.
+void build(const spec::Scenario& sc, System& system) {
+  try {
+    build_system(sc, system);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(sc.source_file + ": " + e.what());
+  }
+}
+
+/// Rank 0's metric values to every rank (the names are the fixed SpecimenResult order).
+void share_metrics(const mpi::MpiReducer& world, std::vector<std::pair<std::string, double>>& metrics) {
+  std::vector<char> bytes(metrics.size() * sizeof(double));
+  for (std::size_t k = 0; k < metrics.size(); ++k) std::memcpy(bytes.data() + k * sizeof(double), &metrics[k].second, sizeof(double));
+  world.broadcast(bytes);
+  for (std::size_t k = 0; k < metrics.size(); ++k) std::memcpy(&metrics[k].second, bytes.data() + k * sizeof(double), sizeof(double));
+}
+
+}  // namespace
+
+RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
+  const mpi::MpiReducer world;
+  System system;
+  build(sc, system);
+  mpi::DecompositionSettings ds;
+  ds.method = sc.decomposition.method == spec::Decomposition::Method::metis ? mpi::PartitionMethod::metis
+                                                                           : mpi::PartitionMethod::bisection;
+  ds.rebalance_threshold = sc.decomposition.rebalance_threshold;
+  ds.rebalance_every = static_cast<int>(sc.decomposition.rebalance_every);
+  mpi::MpiHalo halo(MPI_COMM_WORLD, ds);
+  system.set_halo(&halo);
+  const std::string& dir = req.directory;
+  if (!req.restart.empty()) {
+    // --overwrite would delete the snapshots being restarted from.
+    std::error_code ec;
+    const auto from = std::filesystem::weakly_canonical(req.restart, ec);
+    const auto out = std::filesystem::weakly_canonical(dir, ec);
+    const auto rel = from.lexically_relative(out);
+    if (!rel.empty() && rel.native().rfind("..", 0) != 0)
+      throw std::invalid_argument("--restart " + req.restart + " lies inside the output directory " + dir +
+                                  "; write the continued run elsewhere with --output DIR");
+  }
+  // Checked on rank 0 and agreed by all: a refusal on rank 0 alone would leave the others waiting.
+  std::string refused;
+  if (world.rank() == 0) {
+    try {
+      io::prepare_output_directory(dir, req.overwrite);
+    } catch (const std::exception& e) {
+      refused = e.what();
+    }
+  }
+  if (world.any(!refused.empty())) throw std::runtime_error(world.rank() == 0 ? refused : "output directory refused by rank 0");
+
+  ScenarioRunner runner(sc, system);
+  if (req.stop_flag != nullptr) runner.watch_stop_flag(req.stop_flag);
+  io::RunOutput output(sc, dir, req.quiet);
+  io::SnapshotWriter snapshots(sc, dir, req.overwrite, req.quiet);
+  io::ObserverFanOut observers;
+  observers.add(output);
+  observers.add(snapshots);
+  std::unique_ptr<SpecimenProbe> probe;
+  if (sc.measure) {
+    try {
+      probe = std::make_unique<SpecimenProbe>(sc, system);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(sc.source_file + ": " + e.what());
+    }
+    observers.add(*probe);
+  }
+  if (req.restart.empty()) {
+    runner.prepare();
+    runner.run(observers);
+  } else {
+    RestoredState state;
+    ResumePoint at;
+    std::string failure;
+    try {
+      io::read_restart(req.restart, world.rank(), world.size(), sc, state, at);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    if (world.any(!failure.empty())) throw std::runtime_error(failure.empty() ? "restart failed on another rank" : failure);
+    system.restore(state);
+    if (world.rank() == 0 && !req.quiet)
+      std::printf("restart: from %s at step %lld, stage %zu ('%s') after %lld of its steps\n", req.restart.c_str(),
+                  static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),
+                  static_cast<long long>(at.progress.steps));
+    runner.resume(observers, at);
+  }
+  RunReport report;
+  if (probe) {
+    report.measured = true;
+    report.measure_complete = probe->finished();
+    report.metrics = probe->result().metrics();
+    share_metrics(world, report.metrics);
+    if (world.rank() == 0) {
+      io::write_measure(dir, sc, *probe);
+      if (!req.quiet)
+        std::printf("measure: %s%s -> %s/measure.csv, result.json\n", io::measure_summary(probe->result()).c_str(),
+                    probe->finished() ? "" : " (stage not finished)", dir.c_str());
+    }
+  }
+  // Communication per rank (collective), for the weak-scaling check and the summary.
+  const auto& hs = halo.stats();
+  const double steps = std::max<double>(1.0, static_cast<double>(system.step));
+  const double bytes = static_cast<double>(hs.ghost_bytes + hs.exchange_bytes) / steps;
+  const double bytes_max = world.max(bytes);
+  const double bytes_min = world.min(bytes);
+  const double owned_max = world.max(static_cast<double>(system.particles.n_owned));
+  const double owned_min = world.min(static_cast<double>(system.particles.n_owned));
+  if (world.rank() == 0 && !req.quiet) {
+    std::printf("decomposition: %d rank(s), %lld exchanges, %lld repartitions, work imbalance %.3f, owned spheres "
+                "%.0f..%.0f per rank, %lld spheres migrated by rank 0, sent %.4g..%.4g bytes/step per rank\n",
+                world.size(), static_cast<long long>(hs.exchanges), static_cast<long long>(hs.repartitions),
+                hs.imbalance, owned_min, owned_max, static_cast<long long>(hs.migrated), bytes_min, bytes_max);
+  }
+  report.stopped = runner.stopped();
+  report.step = system.step;
+  return report;
+}
+
+}  // namespace ballast::cli

@@ -1,0 +1,37 @@
+#pragma once
+// One in-process `ballast run` of a loaded scenario on every rank of MPI_COMM_WORLD: the run
+// path of the `run` command, reusable by `calibrate` (and `loop`), returning the measure metrics.
+
+#include "engine/scenario/spec.hpp"
+
+#include <csignal>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ballast::cli {
+
+/// How to run: where the files go, and the run command's flags.
+struct RunRequest {
+  std::string directory;    ///< output directory (created; refused if it holds files, unless overwrite)
+  bool overwrite = false;
+  bool quiet = false;       ///< no progress lines, summaries or measure line
+  std::string restart;      ///< snapshot directory to continue from (empty: a fresh run)
+  const volatile std::sig_atomic_t* stop_flag = nullptr;  ///< a signal handler's flag, or null
+};
+
+/// What a run reports, identical on every rank.
+struct RunReport {
+  bool stopped = false;           ///< stopped early by the stop flag
+  std::int64_t step = 0;          ///< the step the run ended at
+  bool measured = false;          ///< the scenario has a measure block
+  bool measure_complete = false;  ///< its stage ran to the end
+  std::vector<std::pair<std::string, double>> metrics;  ///< SpecimenResult::metrics() (rank 0's)
+};
+
+/// Builds and runs `scenario` (collective over MPI_COMM_WORLD). Throws std::runtime_error for a
+/// refused output directory or a failed build/restart, UnsafeTimestep for an unsafe step.
+RunReport run_scenario(const spec::Scenario& scenario, const RunRequest& request);
+
+}  // namespace ballast::cli
