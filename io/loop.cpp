@@ -64,9 +64,10 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
 /// Evaluates model variants on the measured curves, with a cache of simulations.
 class Evaluator {
  public:
-  Evaluator(const LoopConfig& c, const MeasuredData& d, const Simulate& s, std::string cache_dir, const LoopLog& log)
-      : config_(c), data_(d), simulate_(s), cache_dir_(std::move(cache_dir)), log_(log) {
-    if (!cache_dir_.empty()) std::filesystem::create_directories(cache_dir_);
+  Evaluator(const LoopConfig& c, const MeasuredData& d, const Simulate& s, std::string cache_dir, const LoopLog& log,
+            const Reducer& comm)
+      : config_(c), data_(d), simulate_(s), cache_dir_(std::move(cache_dir)), log_(log), comm_(comm) {
+    if (!cache_dir_.empty() && comm_.rank() == 0) std::filesystem::create_directories(cache_dir_);
   }
 
   /// Simulated y at each measured point of curve `k`, for the given overrides (empty on failure).
@@ -106,7 +107,10 @@ class Evaluator {
   Stored load_or_run(const std::string& key, const std::vector<std::string>& overrides) {
     const std::string file = cache_dir_.empty() ? "" : cache_dir_ + "/" + key + ".csv";
     Stored s;
-    if (!file.empty() && std::filesystem::exists(file)) {
+    // Every rank must agree, or one would run a (collective) simulation alone. A file written in
+    // this process is never read back (the memory cache answers first), so this sees only
+    // complete files of earlier loops.
+    if (comm_.any(!file.empty() && std::filesystem::exists(file))) {
       std::ifstream in(file);
       std::string line;
       std::getline(in, line);
@@ -149,7 +153,7 @@ class Evaluator {
         s.y.push_back(column_value(p, obs.y) * obs.y_scale);
       }
     }
-    if (!file.empty()) {
+    if (!file.empty() && comm_.rank() == 0) {
       std::ofstream out(file);
       out << (s.ok ? "ok" : "failed") << "\n";
       out.precision(12);
@@ -163,6 +167,7 @@ class Evaluator {
   const Simulate& simulate_;
   std::string cache_dir_;
   const LoopLog& log_;
+  const Reducer& comm_;
   std::map<std::string, Stored> cache_;
   int simulations_ = 0;
 };
@@ -316,7 +321,7 @@ class LoopDriver {
 }  // namespace
 
 LoopResult run_loop(const LoopConfig& config, const MeasuredData& measured, const Simulate& simulate,
-                    const std::string& cache_dir, const LoopLog& log) {
+                    const std::string& cache_dir, const LoopLog& log, const Reducer& comm) {
   LoopResult out;
   out.data = measured;
   for (auto& c : out.data.curves) {
@@ -328,7 +333,7 @@ LoopResult run_loop(const LoopConfig& config, const MeasuredData& measured, cons
       });
     });
   }
-  Evaluator eval(config, out.data, simulate, cache_dir, log);
+  Evaluator eval(config, out.data, simulate, cache_dir, log, comm);
   LoopDriver driver(config, out.data, eval, log);
   if (driver.train().empty()) throw std::invalid_argument(config.file + ": every curve is held out; nothing to calibrate on");
 

@@ -7,6 +7,7 @@
 
 #include "engine/analysis/effect_ranking.hpp"
 #include "engine/analysis/residual_diagnosis.hpp"
+#include "engine/core/comm.hpp"
 #include "engine/scenario/measure.hpp"
 #include "io/measured_data.hpp"
 
@@ -114,9 +115,10 @@ struct LoopResult {
 using LoopLog = std::function<void(const std::string&)>;
 
 /// Runs the loop. `cache_dir`, if not empty, holds one CSV per distinct simulation (reused by a
-/// later loop on the same scenario and overrides).
+/// later loop on the same scenario and overrides). Under MPI every rank calls it with the same
+/// arguments; `comm` makes them agree on cache hits, and only its rank 0 writes files.
 LoopResult run_loop(const LoopConfig& config, const MeasuredData& data, const Simulate& simulate,
-                    const std::string& cache_dir, const LoopLog& log);
+                    const std::string& cache_dir, const LoopLog& log, const Reducer& comm);
 
 /// Reads LOOP.yaml (paths relative to it); errors are InputErrors naming file, key and line.
 LoopConfig read_loop_config(const std::string& path);

@@ -7,6 +7,7 @@
 #include "engine/scenario/builder.hpp"
 #include "engine/scenario/runner.hpp"
 #include "io/calibrate.hpp"
+#include "io/loop.hpp"
 #include "io/input_error.hpp"
 #include "io/measure_output.hpp"
 #include "io/run_output.hpp"
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <memory>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace ballast::cli {
@@ -33,6 +35,7 @@ constexpr const char* usage_text =
     "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
     "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast calibrate CALIBRATION.yaml [--output DIR] [--overwrite] [--quiet]\n"
+    "  ballast loop LOOP.yaml --output DIR [--overwrite] [--quiet]\n"
     "  ballast version\n"
     "\n"
     "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
@@ -208,6 +211,73 @@ int run_calibrate(const std::vector<std::string>& args) {
   return result.fit.best.size() > 0 ? 0 : 1;
 }
 
+
+/// `ballast loop LOOP.yaml --output DIR`: measured data against the model, residual, effect,
+/// error before and after. Every simulation is an in-process run on all ranks, kept in DIR/runs.
+int run_loop_command(const std::vector<std::string>& args) {
+  std::string file, dir;
+  bool overwrite = false, quiet = false;
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--overwrite") overwrite = true;
+    else if (a == "--quiet") quiet = true;
+    else if (a == "--output") {
+      if (k + 1 >= args.size()) throw std::invalid_argument("--output needs a value");
+      dir = args[++k];
+    } else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
+    else if (file.empty()) file = a;
+    else throw std::invalid_argument("more than one loop file given");
+  }
+  if (file.empty()) throw std::invalid_argument(std::string("no loop file given\n") + usage_text);
+  if (dir.empty()) throw std::invalid_argument("ballast loop needs --output DIR (it keeps every simulation there)");
+  const mpi::MpiReducer world;
+  const io::LoopConfig config = io::read_loop_config(file);
+  const io::MeasuredData data = io::select_curves(io::read_csv(config.data), config.selection);
+  std::string refused;
+  if (world.rank() == 0) {
+    try {
+      io::prepare_output_directory(dir, overwrite);
+    } catch (const std::exception& e) {
+      refused = e.what();
+    }
+  }
+  if (world.any(!refused.empty())) throw std::runtime_error(world.rank() == 0 ? refused : "output directory refused by rank 0");
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const io::Simulate simulate = [](const spec::Scenario& sc, const std::string& run_dir) {
+    RunRequest req;
+    req.directory = run_dir;
+    req.overwrite = true;  // an unfinished run of an interrupted loop is redone
+    req.quiet = true;
+    req.stop_flag = &stop_signal;
+    const RunReport report = run_scenario(sc, req);
+    if (report.stopped) throw std::runtime_error("stopped by signal");
+    io::SimulatedRun run;
+    run.ok = report.measured && report.measure_complete;
+    if (!report.measured) run.error = "the scenario has no measure block";
+    else if (!report.measure_complete) run.error = "the measured stage did not finish";
+    run.curve = report.curve;
+    run.result = report.result;
+    return run;
+  };
+  const io::LoopLog log = [&](const std::string& line) {
+    if (world.rank() == 0 && !quiet) std::printf("%s\n", line.c_str()), std::fflush(stdout);
+  };
+  const io::LoopResult result = io::run_loop(config, data, simulate, dir + "/runs", log, world);
+  if (world.rank() == 0) {
+    io::write_loop_report(dir, config, result);
+    // Figures: a missing Python or matplotlib costs the PNGs, not the report.
+    const std::string plot = std::string("/usr/bin/python3 ") + BALLAST_PYTHON_DIR + "/plot_loop.py '" + dir + "'";
+    if (std::system(plot.c_str()) != 0) std::fprintf(stderr, "ballast loop: figures not drawn (%s failed)\n", plot.c_str());
+    const io::LoopModel& chosen = result.chosen_model();
+    if (!quiet)
+      std::printf("loop: chosen model '%s': rms %.4g -> %.4g (training), %.4g -> %.4g (held out); %d simulations -> %s/loop.md\n",
+                  chosen.name.c_str(), result.base.rms_train, chosen.rms_train, result.base.rms_holdout,
+                  chosen.rms_holdout, result.simulations, dir.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args) {
@@ -224,6 +294,7 @@ int dispatch(const std::vector<std::string>& args) {
     if (args[0] == "check") return run_check(args);
     if (args[0] == "merge") return run_merge(args);
     if (args[0] == "calibrate") return run_calibrate(args);
+    if (args[0] == "loop") return run_loop_command(args);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "ballast: %s\n", e.what());
     return 2;

@@ -113,6 +113,8 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
     report.measured = true;
     report.measure_complete = probe->finished();
     report.metrics = probe->result().metrics();
+    report.result = probe->result();
+    report.curve = probe->curve();
     share_metrics(world, report.metrics);
     if (world.rank() == 0) {
       io::write_measure(dir, sc, *probe);

@@ -2,6 +2,7 @@
 // One in-process `ballast run` of a loaded scenario on every rank of MPI_COMM_WORLD: the run
 // path of the `run` command, reusable by `calibrate` (and `loop`), returning the measure metrics.
 
+#include "engine/scenario/measure.hpp"
 #include "engine/scenario/spec.hpp"
 
 #include <csignal>
@@ -28,6 +29,8 @@ struct RunReport {
   bool measured = false;          ///< the scenario has a measure block
   bool measure_complete = false;  ///< its stage ran to the end
   std::vector<std::pair<std::string, double>> metrics;  ///< SpecimenResult::metrics() (rank 0's)
+  SpecimenResult result;           ///< the same as a struct (this rank's; identical on all ranks)
+  std::vector<CurvePoint> curve;   ///< the measured stage's curve (identical on all ranks)
 };
 
 /// Builds and runs `scenario` (collective over MPI_COMM_WORLD). Throws std::runtime_error for a

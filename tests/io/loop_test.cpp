@@ -85,7 +85,7 @@ LoopResult run_case(const Files& f) {
   // so reset them to 'off' for the declared model.
   LoopConfig c = config;
   c.overrides = {"contacts.0.friction=0", "contacts.1.friction=0"};
-  return run_loop(c, data, closed_form, (f.dir / "runs").string(), {});
+  return run_loop(c, data, closed_form, (f.dir / "runs").string(), {}, Reducer{});
 }
 
 TEST(Loop, NamesTheHiddenStiffeningAndBringsTheErrorToTheNoise) {
