@@ -179,6 +179,12 @@ std::vector<std::string> overrides_for(const std::vector<LoopParameter>& ps, con
   return ov;
 }
 
+/// A parameter's start: given, else the middle of its (log-)range.
+double start_value(const LoopParameter& p) {
+  if (p.start) return *p.start;
+  return p.log ? std::sqrt(p.lower * p.upper) : 0.5 * (p.lower + p.upper);
+}
+
 /// Everything needed to evaluate and fit one model variant.
 struct Variant {
   std::string name;
@@ -274,33 +280,42 @@ class LoopDriver {
     m.all_diagnosis = diagnose_residual(all, config_.alpha);
   }
 
-  /// d(simulated / sigma) per unit step of each effect parameter, at the base model's values.
+  /// d(simulated / sigma) per unit step of each effect parameter, at the base model's values. An
+  /// effect switched in by overrides (a different contact law) has one column: the change when it
+  /// is switched on with its parameters at their start values.
   EffectSignature signature(const Variant& base, const LoopModel& fitted, const LoopEffect& e,
                             const Eigen::VectorXd& base_residual, std::vector<double>& steps) {
     EffectSignature sig;
     sig.name = e.name;
-    sig.sensitivity.resize(base_residual.size(), static_cast<Eigen::Index>(e.parameters.size()));
     steps.clear();
-    for (std::size_t j = 0; j < e.parameters.size(); ++j) {
-      const auto& p = e.parameters[j];
-      const double room = p.upper - p.off >= p.off - p.lower ? p.upper - p.off : p.lower - p.off;
-      const double h = config_.step_fraction * room;
-      steps.push_back(h);
+    const bool switched = !e.overrides.empty();
+    const std::size_t columns = switched ? 1 : e.parameters.size();
+    sig.sensitivity.resize(base_residual.size(), static_cast<Eigen::Index>(columns));
+    sig.parameter_count = static_cast<int>(e.parameters.size());
+    for (std::size_t j = 0; j < columns; ++j) {
       Variant v = base;
       v.extra.insert(v.extra.end(), e.overrides.begin(), e.overrides.end());
       Eigen::VectorXd values = fitted.values;
+      double h = 1.0;
+      if (!switched) {
+        const auto& p = e.parameters[j];
+        const double room = p.upper - p.off >= p.off - p.lower ? p.upper - p.off : p.lower - p.off;
+        h = config_.step_fraction * room;
+      }
+      steps.push_back(h);
       for (std::size_t q = 0; q < e.parameters.size(); ++q) {
         v.parameters.push_back(e.parameters[q]);
         values.conservativeResize(values.size() + 1);
-        values(values.size() - 1) = e.parameters[q].off + (q == j ? h : 0.0);
+        values(values.size() - 1) = switched ? start_value(e.parameters[q]) : e.parameters[q].off + (q == j ? h : 0.0);
       }
       const Eigen::VectorXd r = residuals(v, values, train_);
       // r = (measured - simulated) / sigma, so the simulated change is base_r - r; a failed run
       // gives the effect no credit.
       if (r.size() == base_residual.size()) sig.sensitivity.col(static_cast<Eigen::Index>(j)) = base_residual - r;
       else sig.sensitivity.col(static_cast<Eigen::Index>(j)).setZero();
-      // One-sided when 'off' is a bound: the effect can only be switched on in one direction.
-      sig.one_sided.push_back(p.off == p.lower || p.off == p.upper);
+      // One-sided when 'off' is a bound (or the effect is a switch): it acts in one direction only.
+      sig.one_sided.push_back(switched || e.parameters[j].off == e.parameters[j].lower ||
+                              e.parameters[j].off == e.parameters[j].upper);
     }
     return sig;
   }
@@ -342,7 +357,7 @@ LoopResult run_loop(const LoopConfig& config, const MeasuredData& measured, cons
   Eigen::VectorXd start(static_cast<Eigen::Index>(config.parameters.size()));
   for (std::size_t j = 0; j < config.parameters.size(); ++j) {
     const auto& p = config.parameters[j];
-    start(static_cast<Eigen::Index>(j)) = p.start ? *p.start : (p.log ? std::sqrt(p.lower * p.upper) : 0.5 * (p.lower + p.upper));
+    start(static_cast<Eigen::Index>(j)) = start_value(p);
   }
   if (log) log("loop: calibrating the declared model (" + std::to_string(config.parameters.size()) + " parameters) on " +
                std::to_string(driver.train().size()) + " curves");
@@ -391,8 +406,11 @@ LoopResult run_loop(const LoopConfig& config, const MeasuredData& measured, cons
       const auto& p = effect.parameters[j];
       v.parameters.push_back(p);
       x0.conservativeResize(x0.size() + 1);
-      // Start where the linearised fit says the effect's parameter should go.
-      x0(x0.size() - 1) = std::clamp(p.off + score.step(static_cast<Eigen::Index>(j)) * steps[e][j], p.lower, p.upper);
+      // Start where the linearised fit says the effect's parameter should go (a switched-in law
+      // starts from its parameters' start values).
+      x0(x0.size() - 1) = effect.overrides.empty()
+                              ? std::clamp(p.off + score.step(static_cast<Eigen::Index>(j)) * steps[e][j], p.lower, p.upper)
+                              : start_value(p);
     }
     if (log) log("loop: recalibrating with '" + effect.name + "'");
     out.candidates.push_back(driver.calibrate(v, x0));

@@ -29,7 +29,7 @@ std::vector<std::string> read_strings(const MapReader& m, std::string_view key) 
   return out;
 }
 
-LoopParameter read_parameter(const MapReader& m, bool effect) {
+LoopParameter read_parameter(const MapReader& m, bool effect, bool switched = false) {
   if (effect) m.allow({"key", "lower", "upper", "log", "start", "off"}, "an effect parameter");
   else m.allow({"key", "lower", "upper", "log", "start"}, "a parameter");
   LoopParameter p;
@@ -43,7 +43,8 @@ LoopParameter read_parameter(const MapReader& m, bool effect) {
     p.start = m.number("start", Range::any, "");
     if (*p.start < p.lower || *p.start > p.upper) m.fail("start", "expected a start inside [lower, upper]");
   }
-  if (effect) {
+  if (effect && !switched) {
+    // A parameter effect is absent at 'off'; a switched-in law (set:) is absent when not switched.
     p.off = m.number("off", Range::any, "");
     if (p.off < p.lower || p.off > p.upper) m.fail("off", "expected the 'off' value inside [lower, upper]");
   }
@@ -139,7 +140,9 @@ LoopConfig parse(const Context& ctx, const YAML::Node& root) {
     e.description = m.string_or("description", "");
     e.signature = m.string_or("signature", "");
     e.overrides = read_strings(m, "set");
-    each(m, "parameters", 1, [&](const MapReader& pm, const YAML::Node&) { e.parameters.push_back(read_parameter(pm, true)); });
+    each(m, "parameters", 1, [&](const MapReader& pm, const YAML::Node&) {
+      e.parameters.push_back(read_parameter(pm, true, !e.overrides.empty()));
+    });
     for (const auto& other : c.effects)
       if (other.name == e.name) m.fail("name", "duplicate effect name '" + e.name + "'");
     c.effects.push_back(e);

@@ -32,7 +32,7 @@ std::vector<EffectScore> rank_effects(const Eigen::VectorXd& residual, const Eig
     if (sig.sensitivity.rows() != n) throw std::invalid_argument("rank_effects: signature '" + sig.name + "' has the wrong number of rows");
     EffectScore s;
     s.name = sig.name;
-    s.parameters = static_cast<int>(sig.sensitivity.cols());
+    s.parameters = sig.parameter_count > 0 ? sig.parameter_count : static_cast<int>(sig.sensitivity.cols());
     Eigen::MatrixXd a = orthogonal_to(sig.sensitivity, base);
     std::vector<bool> active(static_cast<std::size_t>(a.cols()), true);
     // A parameter whose signature the declared parameters reproduce has nothing left to offer.

@@ -21,6 +21,9 @@ struct EffectSignature {
   /// For each parameter: true when only positive steps are physical (an effect switched on from
   /// its 'off' bound, e.g. a rolling friction rising from 0).
   std::vector<bool> one_sided;
+  /// Parameters the effect adds when recalibrated (for the BIC penalty); 0 = one per column. A
+  /// switched-in model (e.g. Hertz contact) has one signature column but several parameters.
+  int parameter_count = 0;
 };
 
 /// Score of one candidate.
