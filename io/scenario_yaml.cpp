@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <climits>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -111,13 +113,64 @@ std::vector<spec::Material> read_materials(const Context& ctx, const YAML::Node&
   return out;
 }
 
+// A number or a list of two (one per material of the pair); `rigid` allowed for a modulus.
+std::array<double, 2> read_pair_values(const MapReader& m, std::string_view key, Range range,
+                                       std::string_view unit, bool allow_rigid) {
+  const YAML::Node& node = m.at(key);
+  auto one = [&](const YAML::Node& v, const std::string& path) {
+    if (allow_rigid && v.IsScalar() && v.Scalar() == "rigid") return std::numeric_limits<double>::infinity();
+    return yaml::read_number(m.ctx(), v, path, range, unit);
+  };
+  if (!node.IsSequence()) {
+    const double v = one(node, m.path(key));
+    return {v, v};
+  }
+  const YAML::Node& list = yaml::require_list(m.ctx(), node, m.path(key), 2);
+  if (list.size() != 2)
+    m.fail(key, "expected one value or a list of 2 (one per material), got " + std::to_string(list.size()));
+  return {one(list[0], element_path(m.path(key), 0)), one(list[1], element_path(m.path(key), 1))};
+}
+
+// The effect keys of a contact (engine/effects/README.md).
+void read_contact_effects(const MapReader& m, spec::Contact& c) {
+  c.model = m.has("model") && m.choice("model", {"linear", "hertz_mindlin"}) == 1 ? spec::Contact::Model::hertz_mindlin
+                                                                                 : spec::Contact::Model::linear;
+  const bool hertz = c.model == spec::Contact::Model::hertz_mindlin;
+  for (const char* key : {"youngs_modulus", "poisson", "hertz_damping", "restitution"}) {
+    if (!hertz && m.has(key)) m.fail(key, std::string(key) + " needs model: hertz_mindlin");
+  }
+  if (hertz) {
+    for (const char* key : {"kn", "ks", "emod", "kratio", "damping_normal", "damping_shear", "gamma_normal", "gamma_shear"})
+      if (m.has(key)) m.fail(key, std::string(key) + " belongs to the linear model; hertz_mindlin takes youngs_modulus and poisson");
+    c.youngs_modulus = read_pair_values(m, "youngs_modulus", Range::positive, "Pa", true);
+    c.poisson = read_pair_values(m, "poisson", Range::fraction_open, "", false);
+    for (double nu : c.poisson)
+      if (nu >= 0.5) m.fail("poisson", "expected a Poisson's ratio below 0.5");
+    if (std::isinf(c.youngs_modulus[0]) && std::isinf(c.youngs_modulus[1]))
+      m.fail("youngs_modulus", "both materials rigid: the contact has no stiffness");
+    const std::size_t d = m.has("hertz_damping") ? m.choice("hertz_damping", {"none", "tsuji", "restitution"}) : 0;
+    c.hertz_damping = static_cast<spec::Contact::HertzDamping>(d);
+    c.restitution = m.number_or("restitution", Range::fraction, "", 1.0);
+    if (!(c.restitution > 0.0)) m.fail("restitution", "expected a restitution in (0, 1]");
+    if (d == 0 && m.has("restitution")) m.fail("restitution", "restitution needs hertz_damping: tsuji or restitution");
+  }
+  c.rolling_friction = m.number_or("rolling_friction", Range::non_negative, "", 0.0);
+  c.twisting_friction = m.number_or("twisting_friction", Range::non_negative, "", 0.0);
+  c.adhesion = m.number_or("adhesion", Range::non_negative, "N", 0.0);
+  c.fouling_index = m.number_or("fouling_index", Range::fraction, "", 0.0);
+  c.fouling_friction_loss = m.number_or("fouling_friction_loss", Range::fraction, "", 0.0);
+}
+
 spec::Contact read_contact(const MapReader& m, const Names& names) {
   m.allow({"materials", "kn", "ks", "emod", "kratio", "damping_normal", "damping_shear",
-           "gamma_normal", "gamma_shear", "friction", "no_tension"},
+           "gamma_normal", "gamma_shear", "friction", "no_tension", "model", "youngs_modulus",
+           "poisson", "hertz_damping", "restitution", "rolling_friction", "twisting_friction",
+           "adhesion", "fouling_index", "fouling_friction_loss"},
           "a contact");
   spec::Contact c;
   std::tie(c.material_a, c.material_b) = read_material_pair(m, names);
-  check_stiffness_keys(m);
+  read_contact_effects(m, c);
+  if (c.model == spec::Contact::Model::linear) check_stiffness_keys(m);
   c.kn = m.opt_number("kn", Range::positive, "N/m");
   c.ks = m.opt_number("ks", Range::positive, "N/m");
   c.emod = m.opt_number("emod", Range::positive, "Pa");

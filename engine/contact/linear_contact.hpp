@@ -5,6 +5,7 @@
 // Sign conventions: n points from sphere i to sphere j (or from the wall to the sphere, with the
 // wall as i); the overlap is positive in contact; forces are those acting ON j (i gets minus).
 
+#include "engine/contact/contact_effects.hpp"
 #include "engine/core/types.hpp"
 
 #include <algorithm>
@@ -26,6 +27,7 @@ struct LinearContactLaw {
   double gamma_s = 0.0;        ///< shear dashpot per effective mass, 1/s
   double mu = 0.0;             ///< friction coefficient
   bool no_tension = false;     ///< clamp the total normal force at zero
+  ContactEffects effects;      ///< extensions beyond the linear law (all off by default)
 
   friend bool operator==(const LinearContactLaw&, const LinearContactLaw&) = default;
 
@@ -34,16 +36,25 @@ struct LinearContactLaw {
 
   /// Normal stiffness for spheres of radii ri, rj (rj = infinity against a wall), N/m.
   /// Deformability: kn = pi rmin^2 E* / L, L = ri + rj (L = ri at a wall).
+  /// Hertz-Mindlin: the tangent stiffness 2 E* a at the reference overlap (a = sqrt(R* delta)).
   [[nodiscard]] double normal_stiffness(double ri, double rj) const {
+    if (effects.model == ContactModel::hertz_mindlin) return 2.0 * effects.hertz.e_star * hertz_reference_radius(ri, rj);
     if (!deformability) return kn;
     const double rmin = std::min(ri, rj);
     const double len = std::isinf(rj) ? ri : ri + rj;
     return pi * rmin * rmin * emod / len;
   }
   /// Shear stiffness, N/m.
+  /// Hertz-Mindlin: 8 G* a at the reference overlap.
   [[nodiscard]] double shear_stiffness(double ri, double rj) const {
+    if (effects.model == ContactModel::hertz_mindlin) return 8.0 * effects.hertz.g_star * hertz_reference_radius(ri, rj);
     if (!deformability) return ks;
     return normal_stiffness(ri, rj) / kratio;
+  }
+  /// Contact radius a = sqrt(R* delta) at delta = reference_overlap R*, m.
+  [[nodiscard]] double hertz_reference_radius(double ri, double rj) const {
+    const double r_star = std::isinf(rj) ? ri : ri * rj / (ri + rj);
+    return r_star * std::sqrt(effects.hertz.reference_overlap);
   }
 };
 

@@ -39,9 +39,53 @@ void resolve_stiffness(Law& law, const Spec& spec, const std::string& key) {
   }
 }
 
+}  // namespace
+
+// The effects of a contact (engine/contact/contact_effects.hpp). Hertz-Mindlin effective moduli
+// (Johnson 1985): 1/E* = sum (1 - nu^2)/E, 1/G* = sum 2 (2 - nu)(1 + nu)/E; a rigid side adds 0.
+ContactEffects make_contact_effects(const spec::Contact& c, const std::string& key) {
+  ContactEffects fx;
+  if (c.model == spec::Contact::Model::hertz_mindlin) {
+    fx.model = ContactModel::hertz_mindlin;
+    double inv_e = 0.0, inv_g = 0.0;
+    for (int s = 0; s < 2; ++s) {
+      const double e = c.youngs_modulus[static_cast<std::size_t>(s)];
+      const double nu = c.poisson[static_cast<std::size_t>(s)];
+      if (!(e > 0.0)) fail(key, "hertz_mindlin needs a positive youngs_modulus");
+      if (std::isinf(e)) continue;
+      inv_e += (1.0 - nu * nu) / e;
+      inv_g += 2.0 * (2.0 - nu) * (1.0 + nu) / e;
+    }
+    if (!(inv_e > 0.0)) fail(key, "hertz_mindlin with both materials rigid");
+    fx.hertz.e_star = 1.0 / inv_e;
+    fx.hertz.g_star = 1.0 / inv_g;
+    fx.hertz.restitution = c.restitution;
+    switch (c.hertz_damping) {
+      case spec::Contact::HertzDamping::none: fx.hertz.damping = HertzDamping::none; break;
+      case spec::Contact::HertzDamping::tsuji:
+        fx.hertz.damping = HertzDamping::tsuji;
+        fx.hertz.damping_factor = tsuji_alpha(c.restitution);
+        break;
+      case spec::Contact::HertzDamping::restitution:
+        fx.hertz.damping = HertzDamping::restitution;
+        fx.hertz.damping_factor = restitution_damping_factor(c.restitution);
+        break;
+    }
+  }
+  fx.rolling.mu_roll = c.rolling_friction;
+  fx.rolling.mu_twist = c.twisting_friction;
+  fx.fouling.adhesion = c.adhesion;
+  fx.fouling.fouling_index = c.fouling_index;
+  fx.fouling.friction_loss = c.fouling_friction_loss;
+  return fx;
+}
+
+namespace {
+
 LinearContactLaw make_contact_law(const spec::Contact& c, const std::string& key) {
   LinearContactLaw law;
-  resolve_stiffness(law, c, key);
+  law.effects = make_contact_effects(c, key);
+  if (c.model == spec::Contact::Model::linear) resolve_stiffness(law, c, key);
   law.beta_n = c.damping_normal;
   law.beta_s = c.damping_shear;
   law.gamma_n = c.gamma_normal;

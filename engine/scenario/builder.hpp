@@ -6,10 +6,16 @@
 #include "engine/system/system.hpp"
 #include "engine/walls/wall.hpp"
 
+#include <string>
+
 namespace ballast {
 
 /// Fills `system` from `scenario`. Throws std::invalid_argument naming the scenario key at fault.
 void build_system(const spec::Scenario& scenario, System& system);
+
+/// The contact effects a scenario contact asks for (Hertz-Mindlin moduli mixed from both
+/// materials, damping factors, rolling, fouling); `key` names the contact in errors.
+ContactEffects make_contact_effects(const spec::Contact& contact, const std::string& key);
 
 /// The wall drive a scenario motion describes (`area` is the wall's area for stress targets).
 WallDrive make_drive(const spec::WallMotion& motion, double area, double time);

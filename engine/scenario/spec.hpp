@@ -37,6 +37,21 @@ struct Contact {
   double gamma_shear = 0.0;     ///< shear dashpot as damping rate per effective mass, 1/s
   double friction = 0.0;        ///< Coulomb coefficient mu
   bool no_tension = false;      ///< clamp the total normal force at zero (PFC dp_mode 1)
+
+  // Effects (engine/contact/contact_effects.hpp, engine/effects/README.md); all off by default.
+  enum class Model { linear, hertz_mindlin };
+  enum class HertzDamping { none, tsuji, restitution };
+  Model model = Model::linear;
+  /// Hertz-Mindlin: Young's modulus of material_a and material_b, Pa (infinity = rigid).
+  std::array<double, 2> youngs_modulus{0.0, 0.0};
+  std::array<double, 2> poisson{0.0, 0.0};  ///< Hertz-Mindlin: Poisson's ratios
+  HertzDamping hertz_damping = HertzDamping::none;
+  double restitution = 1.0;         ///< Hertz-Mindlin damping target e, (0, 1]
+  double rolling_friction = 0.0;    ///< mu_r (PFC rrlinear), 0 = off
+  double twisting_friction = 0.0;   ///< twisting coefficient, 0 = off
+  double adhesion = 0.0;            ///< constant adhesive force while touching, N
+  double fouling_index = 0.0;       ///< FI in [0, 1]
+  double fouling_friction_loss = 0.0;  ///< mu_eff = mu (1 - loss FI)
 };
 
 /// Linear parallel bond (Potyondy & Cundall 2004, PFC5 form) between two materials.

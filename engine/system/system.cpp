@@ -90,9 +90,15 @@ void System::prepare() {
     if (domain.periodic[k] && len[k] <= 2.0 * cut)
       throw std::invalid_argument("System: a periodic box length must exceed twice the ghost cutoff");
   }
+  effect_width_ = contact_effects_on() ? ContactEffects::history_size : 0;
   rebuild_requested_ = true;
   rebuild();
   prepared_ = true;
+}
+
+bool System::contact_effects_on() const {
+  return std::any_of(laws.contact_laws.begin(), laws.contact_laws.end(),
+                     [](const LinearContactLaw& law) { return law.effects.any(); });
 }
 
 void System::initialize() {
@@ -115,18 +121,27 @@ void System::map_ids() {
 void System::save_contact_history(ContactHistory& history) const {
   history.clear();
   const Particles& p = particles;
+  // The table's width decides what is kept: 3 (shear only, e.g. snapshots) or 3 + effects.
+  const auto width = static_cast<std::size_t>(std::min(history.width(), history_width()));
+  const auto ew = static_cast<std::size_t>(effect_width_);
+  double values[3 + ContactEffects::history_size] = {};
   for (std::size_t i = 0; i < p.n_owned && !neighbors_.first.empty(); ++i) {
     for (std::uint32_t k = neighbors_.first[i]; k < neighbors_.first[i + 1]; ++k) {
       if (pair_shear_[k].squaredNorm() == 0.0 && pair_fn_[k] == 0.0) continue;
       const Vec3& s = pair_shear_[k];
-      const double values[3] = {s[0], s[1], s[2]};
-      history.store(pair_key(p.id[i], p.id[neighbors_.partner[k]]), values);
+      values[0] = s[0];
+      values[1] = s[1];
+      values[2] = s[2];
+      for (std::size_t c = 3; c < width; ++c) values[c] = pair_extra_[k * ew + c - 3];
+      history.store(pair_key(p.id[i], p.id[neighbors_.partner[k]]), std::span<const double>(values, width));
     }
   }
 }
 
 void System::rebuild() {
-  // 1. Keep the history of touching contacts by global key.
+  // 1. Keep the history of touching contacts by global key (effect history too, if any).
+  if (saved_contacts_.width() != history_width()) saved_contacts_.set_width(history_width());
+  if (saved_wall_contacts_.width() != history_width()) saved_wall_contacts_.set_width(history_width());
   save_contact_history(saved_contacts_);
   save_wall_contact_history(saved_wall_contacts_);
   const bool sort = settings.sort_every > 0 && rebuilds_ % static_cast<std::int64_t>(settings.sort_every) == 0;
@@ -181,13 +196,20 @@ void System::restore_history() {
   const std::size_t npairs = neighbors_.pair_count();
   pair_shear_.resize(npairs);
   pair_fn_.resize(npairs);
-  double values[3];
+  const auto ew = static_cast<std::size_t>(effect_width_);
+  pair_extra_.assign(npairs * ew, 0.0);
+  // A table of width 3 (a snapshot's) restores the shear only; the effect history restarts.
+  const auto loaded = static_cast<std::size_t>(std::min(saved_contacts_.width(), history_width()));
+  double values[3 + ContactEffects::history_size];
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     for (std::uint32_t k = neighbors_.first[i]; k < neighbors_.first[i + 1]; ++k) {
       pair_fn_[k] = 0.0;
       if (saved_contacts_.size() > 0 &&
           saved_contacts_.load(pair_key(p.id[i], p.id[neighbors_.partner[k]]), values)) {
         pair_shear_[k] = Vec3(values[0], values[1], values[2]);
+        for (std::size_t c = 3; c < loaded; ++c) pair_extra_[k * ew + c - 3] = values[c];
+        // Effect history alone (e.g. a rolling moment) must also survive: mark the pair.
+        if (loaded > 3 && pair_shear_[k].isZero(0.0)) pair_fn_[k] = std::numeric_limits<double>::min();
       } else {
         pair_shear_[k].setZero();
       }
@@ -199,7 +221,8 @@ void System::find_wall_candidates() {
   wall_candidates_.clear();
   const Particles& p = particles;
   WallTouch touches[wall_slots];
-  double values[3];
+  double values[3 + ContactEffects::history_size];
+  const auto loaded = static_cast<std::size_t>(std::min(saved_wall_contacts_.width(), history_width()));
   for (std::uint32_t w = 0; w < walls.size(); ++w) {
     const WallGeometry& g = walls[w].geometry();
     const Vec3 lo = g.lo();
@@ -219,7 +242,8 @@ void System::find_wall_candidates() {
         if (!saved_wall_contacts_.load(key, values)) continue;
         for (auto& s : c.slots) {
           if (s.used) continue;
-          s = WallSlot{touches[t].feature, true, Vec3(values[0], values[1], values[2])};
+          s = WallSlot{touches[t].feature, true, Vec3(values[0], values[1], values[2]), {}};
+          for (std::size_t e = 3; e < loaded; ++e) s.extra[e - 3] = values[e];
           break;
         }
       }
@@ -306,7 +330,7 @@ const LinearContactLaw* System::uniform_contact_law() {
     for (std::size_t b = 0; b < nmat && material_present_[a] != 0; ++b) {
       if (material_present_[b] == 0) continue;
       const LinearContactLaw* law = laws.contact(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
-      if (law == nullptr || law->deformability) return nullptr;
+      if (law == nullptr || law->deformability || law->effects.any()) return nullptr;
       if (first == nullptr) first = law;
       else if (!(*law == *first)) return nullptr;
     }
@@ -319,6 +343,10 @@ void System::compute_contacts(double dt) {
   // loop saves the table look-up and the stiffness branches per contact.
   if (const LinearContactLaw* uniform = uniform_contact_law()) {
     batched_contacts(dt, *uniform);
+    return;
+  }
+  if (effect_width_ > 0) {
+    effect_contacts(dt);
     return;
   }
   const Particles& p = particles;
@@ -360,6 +388,8 @@ std::uint32_t System::touching_partners(std::size_t i, std::uint32_t* touching) 
       pair_shear_[k].setZero();
       pair_fn_[k] = 0.0;
       has_history_[k] = 0;
+      const auto ew = static_cast<std::size_t>(effect_width_);
+      std::fill_n(pair_extra_.begin() + static_cast<std::ptrdiff_t>(k * ew), ew, 0.0);
     }
   }
   return count;
@@ -642,8 +672,19 @@ void System::compute_wall_contacts(double dt) {
       const Vec3 v_rel = (p.v[i] - p.w[i].cross(arm * nrm)) - wall.velocity();
       const double kn = law->normal_stiffness(ri, infinite_radius);
       const double ks = law->shear_stiffness(ri, infinite_radius);
-      const ContactResult res =
-          evaluate_linear(*law, nrm, overlap, v_rel, 1.0 / p.inv_mass[i], kn, ks, dt, s.shear);
+      ContactResult res;
+      if (law->effects.any()) [[unlikely]] {
+        // A wall is a partner of infinite radius at rest in rotation: R* = Rbar = ri.
+        const EffectContactInput in{Scalar3{nrm[0], nrm[1], nrm[2]}, overlap, Scalar3{v_rel[0], v_rel[1], v_rel[2]},
+                                    Scalar3{p.w[i][0], p.w[i][1], p.w[i][2]}, 1.0 / p.inv_mass[i], ri, kn, ks};
+        const EffectContactResult r = evaluate_contact_effects(*law, in, dt, s.shear.data(), s.extra.data());
+        res.force = Vec3(r.force.x, r.force.y, r.force.z);
+        res.slip_energy = r.slip_energy;
+        res.dashpot_energy = r.dashpot_energy;
+        p.t[i] += Vec3(r.moment.x, r.moment.y, r.moment.z);
+      } else {
+        res = evaluate_linear(*law, nrm, overlap, v_rel, 1.0 / p.inv_mass[i], kn, ks, dt, s.shear);
+      }
       p.f[i] += res.force;
       p.t[i] -= arm * nrm.cross(res.force);
       wall.force -= res.force;

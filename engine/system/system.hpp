@@ -3,6 +3,7 @@
 
 #include "engine/bond/bond_store.hpp"
 #include "engine/contact/contact_history.hpp"
+#include "engine/contact/effect_contact.hpp"
 #include "engine/contact/linear_contact.hpp"
 #include "engine/core/comm.hpp"
 #include "engine/core/domain.hpp"
@@ -14,6 +15,7 @@
 #include "engine/system/timers.hpp"
 #include "engine/walls/wall.hpp"
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -137,6 +139,12 @@ class System {
   [[nodiscard]] double pair_normal_force(std::size_t k) const { return pair_fn_[k]; }
   /// Shear force history of pair k, N.
   [[nodiscard]] const Vec3& pair_shear(std::size_t k) const { return pair_shear_[k]; }
+  /// Effect history of pair k (ContactEffects slots), or nullptr when no effect is on.
+  [[nodiscard]] const double* pair_effect_history(std::size_t k) const {
+    return effect_width_ > 0 ? pair_extra_.data() + k * static_cast<std::size_t>(effect_width_) : nullptr;
+  }
+  /// Doubles of saved history per contact: 3 (shear) plus the effect history when an effect is on.
+  [[nodiscard]] int history_width() const { return 3 + effect_width_; }
   /// Saves live contact history into `history` by key (used by snapshots and migration).
   void save_contact_history(ContactHistory& history) const;
   /// Saves live wall-contact history (key: sphere ID, wall index, feature) into `history`.
@@ -150,6 +158,7 @@ class System {
     std::uint32_t feature = 0;
     bool used = false;
     Vec3 shear = Vec3::Zero();
+    std::array<double, ContactEffects::history_size> extra{};  ///< effect history
   };
   static constexpr int wall_slots = 4;
   /// The contact law of one sphere pair with its stiffnesses (law nullptr: no interaction).
@@ -194,6 +203,11 @@ class System {
   /// Writes the list positions k of sphere i's touching pairs into `touching` and returns how
   /// many; clears the history of listed pairs that came apart.
   std::uint32_t touching_partners(std::size_t i, std::uint32_t* touching);
+  /// True if a contact law of the table has an effect switched on (effects.any()).
+  [[nodiscard]] bool contact_effects_on() const;
+  /// The scalar pair loop for laws with effects (effect_contact.hpp); plain linear pairs among
+  /// them are evaluated by the same function.
+  void effect_contacts(double dt);
   void compute_bonds(double dt);
   void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
@@ -212,6 +226,8 @@ class System {
   NeighborList neighbors_;
   std::vector<Vec3> pair_shear_;
   std::vector<double> pair_fn_;
+  int effect_width_ = 0;            ///< ContactEffects::history_size when an effect is on, else 0
+  std::vector<double> pair_extra_;  ///< effect history, effect_width_ per pair
   std::vector<WallCandidate> wall_candidates_;
   ContactHistory saved_contacts_{3};
   ContactHistory saved_wall_contacts_{3};

@@ -5,6 +5,7 @@
 #include "engine/system/system.hpp"
 #include "engine/system/system_state.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -12,12 +13,17 @@ namespace ballast {
 
 void System::save_wall_contact_history(ContactHistory& history) const {
   history.clear();
+  const auto width = static_cast<std::size_t>(std::min(history.width(), history_width()));
+  double values[3 + ContactEffects::history_size] = {};
   for (const auto& c : wall_candidates_) {
     if (c.sphere >= particles.n_owned) continue;  // a ghost's wall contact belongs to its owner
     for (const auto& s : c.slots) {
       if (!s.used) continue;
-      const double values[3] = {s.shear[0], s.shear[1], s.shear[2]};
-      history.store(ContactKey{particles.id[c.sphere], c.wall, s.feature}, values);
+      values[0] = s.shear[0];
+      values[1] = s.shear[1];
+      values[2] = s.shear[2];
+      for (std::size_t e = 3; e < width; ++e) values[e] = s.extra[e - 3];
+      history.store(ContactKey{particles.id[c.sphere], c.wall, s.feature}, std::span<const double>(values, width));
     }
   }
 }
