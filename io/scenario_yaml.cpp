@@ -140,8 +140,8 @@ void read_contact_effects(const MapReader& m, spec::Contact& c) {
     if (!hertz && m.has(key)) m.fail(key, std::string(key) + " needs model: hertz_mindlin");
   }
   if (hertz) {
-    for (const char* key : {"kn", "ks", "emod", "kratio", "damping_normal", "damping_shear", "gamma_normal", "gamma_shear"})
-      if (m.has(key)) m.fail(key, std::string(key) + " belongs to the linear model; hertz_mindlin takes youngs_modulus and poisson");
+    // The linear model's stiffness and dashpot keys may stay (ignored), so that one override
+    // `contacts.N.model=hertz_mindlin` switches a linear scenario over (ballast loop does).
     c.youngs_modulus = read_pair_values(m, "youngs_modulus", Range::positive, "Pa", true);
     c.poisson = read_pair_values(m, "poisson", Range::fraction_open, "", false);
     for (double nu : c.poisson)

@@ -1,0 +1,121 @@
+// The effect catalogue (engine/effects/catalog.hpp) against the YAML schema: every override key
+// template of every implemented effect, at both bounds and at its 'off' value, parses and lands
+// in the spec; the effect keys' validation errors name the key.
+#include "engine/effects/catalog.hpp"
+#include "engine/scenario/builder.hpp"
+#include "io/input_error.hpp"
+#include "io/scenario_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+namespace ballast::io {
+namespace {
+
+const std::string base = R"(name: effects
+domain: {lo: [0, 0, 0], hi: [1, 1, 1]}
+materials:
+  - {name: rock, density: 2600}
+contacts:
+  - {materials: [rock, rock], kn: 1e6, friction: 0.5}
+particles:
+  - type: explicit
+    material: rock
+    spheres: [{position: [0.5, 0.5, 0.5], radius: 0.01}]
+stages:
+  - {name: run, steps: 1}
+)";
+
+// Contact entry 0 for the {contact} placeholder.
+std::string fill(const std::string& key) {
+  const std::string placeholder = "{contact}";
+  const auto at = key.find(placeholder);
+  if (at == std::string::npos) return key;
+  return key.substr(0, at) + "0" + key.substr(at + placeholder.size());
+}
+
+std::string number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+TEST(EffectKeys, EveryImplementedCatalogueKeyParsesAtItsBoundsAndBuilds) {
+  int checked = 0;
+  for (const auto& effect : effects::implemented_effects()) {
+    std::vector<std::string> on;
+    for (const auto& sw : effect.switches) on.push_back(fill(sw.key) + "=" + sw.value);
+    for (const auto& p : effect.parameters) {
+      for (const double v : {p.lower, p.upper}) {
+        // The switches, every other parameter at its upper bound, this one at v.
+        std::vector<std::string> set = on;
+        for (const auto& q : effect.parameters)
+          if (q.key != p.key) set.push_back(fill(q.key) + "=" + number(q.upper));
+        set.push_back(fill(p.key) + "=" + number(v));
+        SCOPED_TRACE(effect.name + " " + set.back());
+        spec::Scenario sc;
+        ASSERT_NO_THROW(sc = parse_scenario(base, "effects.yaml", set));
+        System sys;
+        ASSERT_NO_THROW(build_system(sc, sys));
+        EXPECT_TRUE(sys.laws.contact_laws.at(0).effects.any());
+        ++checked;
+      }
+    }
+    if (!effect.switches.empty()) continue;
+    // Unswitched effects: every parameter at its 'off' value is the base model.
+    std::vector<std::string> off;
+    for (const auto& p : effect.parameters) off.push_back(fill(p.key) + "=" + number(p.off));
+    System sys;
+    build_system(parse_scenario(base, "effects.yaml", off), sys);
+    EXPECT_FALSE(sys.laws.contact_laws.at(0).effects.any()) << effect.name;
+  }
+  EXPECT_GE(checked, 12);
+}
+
+TEST(EffectKeys, ValuesReachTheLaw) {
+  const spec::Scenario sc = parse_scenario(
+      base, "effects.yaml",
+      {"contacts.0.model=hertz_mindlin", "contacts.0.youngs_modulus=[7e10, rigid]", "contacts.0.poisson=0.3",
+       "contacts.0.hertz_damping=restitution", "contacts.0.restitution=0.5", "contacts.0.rolling_friction=0.1",
+       "contacts.0.twisting_friction=0.05", "contacts.0.adhesion=2", "contacts.0.fouling_index=0.5",
+       "contacts.0.fouling_friction_loss=0.4"});
+  System sys;
+  build_system(sc, sys);
+  const ContactEffects& fx = sys.laws.contact_laws[0].effects;
+  // A rigid partner: E* = E / (1 - nu^2), G* = E / (2 (1 + nu)(2 - nu)).
+  EXPECT_NEAR(fx.hertz.e_star, 7e10 / (1.0 - 0.09), 1.0);
+  EXPECT_NEAR(fx.hertz.g_star, 7e10 / (2.0 * 1.3 * 1.7), 1.0);
+  EXPECT_EQ(fx.hertz.damping, HertzDamping::restitution);
+  EXPECT_DOUBLE_EQ(fx.rolling.mu_roll, 0.1);
+  EXPECT_DOUBLE_EQ(fx.rolling.mu_twist, 0.05);
+  EXPECT_DOUBLE_EQ(fx.fouling.adhesion, 2.0);
+  EXPECT_DOUBLE_EQ(fx.friction(0.5), 0.5 * (1.0 - 0.4 * 0.5));
+}
+
+TEST(EffectKeys, ErrorsNameTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"contacts.0.restitution=0.5", "restitution"},
+      {"contacts.0.rolling_friction=-1", "rolling_friction"},
+      {"contacts.0.fouling_index=2", "fouling_index"},
+  };
+  for (const auto& [set, key] : cases) {
+    try {
+      parse_scenario(base, "effects.yaml", {set});
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  try {
+    parse_scenario(base, "effects.yaml", {"contacts.0.model=hertz_mindlin", "contacts.0.youngs_modulus=1e9",
+                                          "contacts.0.poisson=0.6"});
+    ADD_FAILURE() << "poisson 0.6 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("poisson"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ballast::io
