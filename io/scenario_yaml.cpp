@@ -191,7 +191,7 @@ spec::Contact read_contact(const MapReader& m, const Names& names) {
 spec::Bond read_bond(const MapReader& m, const Names& names) {
   m.allow({"materials", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
            "tensile_strength", "cohesion", "friction_angle_deg", "moment_factor",
-           "same_body_only"},
+           "same_body_only", "psc_rate", "psc_exponent", "psc_threshold"},
           "a bond");
   spec::Bond b;
   std::tie(b.material_a, b.material_b) = read_material_pair(m, names);
@@ -211,6 +211,9 @@ spec::Bond read_bond(const MapReader& m, const Names& names) {
   b.friction_angle = phi * degree;
   b.moment_factor = m.number_or("moment_factor", Range::fraction, "", 1.0);
   b.same_body_only = m.boolean_or("same_body_only", true);
+  b.psc_rate = m.number_or("psc_rate", Range::non_negative, "m/s", 0.0);
+  b.psc_exponent = m.number_or("psc_exponent", Range::non_negative, "", 0.0);
+  b.psc_threshold = m.number_or("psc_threshold", Range::fraction, "", 1.0);
   return b;
 }
 

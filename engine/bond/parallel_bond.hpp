@@ -27,6 +27,9 @@ struct ParallelBondLaw {
   double friction_angle = 0.0;     ///< phi, rad
   double moment_factor = 1.0;      ///< beta
   bool same_body_only = true;
+  double psc_rate = 0.0;       ///< stress corrosion beta1, m/s (0 = off; stress_corrosion.hpp)
+  double psc_exponent = 0.0;   ///< stress corrosion beta2
+  double psc_threshold = 1.0;  ///< stress corrosion threshold sigma_a / sigma_c
 
   [[nodiscard]] double normal_stiffness(double ri, double rj) const {
     return deformability ? emod / (ri + rj) : kn;

@@ -80,7 +80,7 @@ std::vector<Effect> build_catalog() {
       "reaches a steady state instead.",
       {"grows_with_log_cycles", "grows_with_time_under_load", "correlates_with_stress_ratio",
        "correlates_with_low_frequency"},
-      false});
+      true});
 
   out.push_back(Effect{
       "viscous_bond",

@@ -105,6 +105,9 @@ ParallelBondLaw make_bond_law(const spec::Bond& b, const std::string& key) {
   law.friction_angle = b.friction_angle;
   law.moment_factor = b.moment_factor;
   law.same_body_only = b.same_body_only;
+  law.psc_rate = b.psc_rate;
+  law.psc_exponent = b.psc_exponent;
+  law.psc_threshold = b.psc_threshold;
   return law;
 }
 

@@ -68,6 +68,10 @@ struct Bond {
   double friction_angle = 0.0;     ///< phi, rad
   double moment_factor = 1.0;      ///< beta
   bool same_body_only = true;      ///< bond only spheres of the same body (cluster)
+  // Stress corrosion (Potyondy 2007; engine/bond/stress_corrosion.hpp), off when psc_rate = 0.
+  double psc_rate = 0.0;       ///< beta1, m/s
+  double psc_exponent = 0.0;   ///< beta2
+  double psc_threshold = 1.0;  ///< sigma_a / sigma_c
 };
 
 /// Fixity and initial motion applied to the spheres of a source.

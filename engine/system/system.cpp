@@ -597,6 +597,9 @@ void System::sphere_contacts(double dt, const LawOf& law_of) {
 
 void System::compute_bonds(double dt) {
   Particles& p = particles;
+  // Stress corrosion needs each bond's law; looked up only when some bond law has it on.
+  const bool corrosion = dt > 0.0 && std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(),
+                                                 [](const ParallelBondLaw& l) { return l.psc_rate > 0.0; });
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (bonds.broken[k]) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
@@ -627,6 +630,7 @@ void System::compute_bonds(double dt) {
       bonds.mark_broken(k, e);
       continue;
     }
+    if (corrosion) [[unlikely]] corrode_bond(k, res.sigma, dt);
     p.f[j] += res.force;
     p.f[i] -= res.force;
     p.t[j] += arm_j.cross(res.force) + res.moment;

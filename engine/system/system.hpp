@@ -209,6 +209,8 @@ class System {
   /// them are evaluated by the same function.
   void effect_contacts(double dt);
   void compute_bonds(double dt);
+  /// Shrinks bond k by stress corrosion at stress sigma over dt (bond_corrosion.cpp).
+  void corrode_bond(std::size_t k, double sigma, double dt);
   void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
   /// Sums the unbalanced force, applies local damping and the second half kick in one pass.

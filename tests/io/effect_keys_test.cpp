@@ -20,6 +20,8 @@ materials:
   - {name: rock, density: 2600}
 contacts:
   - {materials: [rock, rock], kn: 1e6, friction: 0.5}
+bonds:
+  - {materials: [rock, rock], kn: 1e9, tensile_strength: 1e6, cohesion: 1e6}
 particles:
   - type: explicit
     material: rock
@@ -28,12 +30,19 @@ stages:
   - {name: run, steps: 1}
 )";
 
-// Contact entry 0 for the {contact} placeholder.
+// Entry 0 for the {contact} and {bond} placeholders.
 std::string fill(const std::string& key) {
-  const std::string placeholder = "{contact}";
-  const auto at = key.find(placeholder);
-  if (at == std::string::npos) return key;
-  return key.substr(0, at) + "0" + key.substr(at + placeholder.size());
+  for (const std::string placeholder : {"{contact}", "{bond}"}) {
+    const auto at = key.find(placeholder);
+    if (at != std::string::npos) return key.substr(0, at) + "0" + key.substr(at + placeholder.size());
+  }
+  return key;
+}
+
+// Whether the effect of `key` is on in the built law (contact effects or bond corrosion).
+bool effect_on(const System& sys, const std::string& key) {
+  if (key.rfind("bonds.", 0) == 0) return sys.laws.bond_laws.at(0).psc_rate > 0.0;
+  return sys.laws.contact_laws.at(0).effects.any();
 }
 
 std::string number(double v) {
@@ -59,7 +68,7 @@ TEST(EffectKeys, EveryImplementedCatalogueKeyParsesAtItsBoundsAndBuilds) {
         ASSERT_NO_THROW(sc = parse_scenario(base, "effects.yaml", set));
         System sys;
         ASSERT_NO_THROW(build_system(sc, sys));
-        EXPECT_TRUE(sys.laws.contact_laws.at(0).effects.any());
+        EXPECT_TRUE(effect_on(sys, p.key) || (v == 0.0 && p.key.find("psc_rate") != std::string::npos));
         ++checked;
       }
     }
@@ -69,7 +78,7 @@ TEST(EffectKeys, EveryImplementedCatalogueKeyParsesAtItsBoundsAndBuilds) {
     for (const auto& p : effect.parameters) off.push_back(fill(p.key) + "=" + number(p.off));
     System sys;
     build_system(parse_scenario(base, "effects.yaml", off), sys);
-    EXPECT_FALSE(sys.laws.contact_laws.at(0).effects.any()) << effect.name;
+    EXPECT_FALSE(effect_on(sys, effect.parameters.at(0).key)) << effect.name;
   }
   EXPECT_GE(checked, 12);
 }
