@@ -1,5 +1,7 @@
 #include "io/run_output.hpp"
 
+#include "engine/analysis/porosity.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -49,8 +51,8 @@ std::string duration_text(double s) {
 
 }  // namespace
 
-TimeSeriesWriter::TimeSeriesWriter(const fs::path& file, const System& system)
-    : out_(open_for_writing(file)), path_(file) {
+TimeSeriesWriter::TimeSeriesWriter(const fs::path& file, const System& system, std::size_t porosity_columns)
+    : out_(open_for_writing(file)), path_(file), porosity_columns_(porosity_columns) {
   std::fprintf(out_,
                "step,time,stage,dt,kinetic,potential,contact_strain,bond_strain,slip_dissipated,"
                "dashpot_dissipated,damping_dissipated,wall_work,spheres,contacts,wall_contacts,"
@@ -60,6 +62,8 @@ TimeSeriesWriter::TimeSeriesWriter(const fs::path& file, const System& system)
     std::fprintf(out_, ",%s_fx,%s_fy,%s_fz,%s_dx,%s_dy,%s_dz,%s_vx,%s_vy,%s_vz,%s_stress", n, n, n, n, n, n,
                  n, n, n, n);
   }
+  for (std::size_t k = 0; k < porosity_columns_; ++k) std::fprintf(out_, ",porosity_%zu", k);
+  if (porosity_columns_ > 0) std::fprintf(out_, ",porosity_mean");
   std::fputc('\n', out_);
 }
 
@@ -68,7 +72,7 @@ TimeSeriesWriter::~TimeSeriesWriter() {
 }
 
 void TimeSeriesWriter::write(const System& system, const StageProgress& progress, const SystemStats& s,
-                             const EnergyLedger& e, double ratio) {
+                             const EnergyLedger& e, double ratio, const std::vector<double>& porosity) {
   std::fprintf(out_, "%lld,%.10g,%s,%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%lld,%lld,%lld,%lld,%lld,%.6g",
                static_cast<long long>(system.step), system.time,
                progress.stage ? progress.stage->name.c_str() : "", system.settings.dt, s.kinetic, s.potential,
@@ -82,6 +86,15 @@ void TimeSeriesWriter::write(const System& system, const StageProgress& progress
     const Vec3& v = w.velocity();
     std::fprintf(out_, ",%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.6g,%.6g,%.10g", f.x(), f.y(), f.z(), d.x(),
                  d.y(), d.z(), v.x(), v.y(), v.z(), w.stress());
+  }
+  if (porosity_columns_ > 0) {
+    double mean = 0.0;
+    for (std::size_t k = 0; k < porosity_columns_; ++k) {
+      const double value = k < porosity.size() ? porosity[k] : std::nan("");
+      std::fprintf(out_, ",%.8g", value);
+      mean += value;
+    }
+    std::fprintf(out_, ",%.8g", mean / static_cast<double>(porosity_columns_));
   }
   std::fputc('\n', out_);
   std::fflush(out_);
@@ -117,7 +130,15 @@ void RunOutput::run_started(const System& system) {
   spheres_ = static_cast<double>(spheres);
   const double critical = system.critical_timestep();
   if (!root_) return;
-  series_ = std::make_unique<TimeSeriesWriter>(dir_ / "timeseries.csv", system);
+  const auto& spheres_measured = scenario_.output.porosity_spheres;
+  series_ = std::make_unique<TimeSeriesWriter>(dir_ / "timeseries.csv", system, spheres_measured.size());
+  if (!spheres_measured.empty()) {
+    porosity_log_ = open_for_writing(dir_ / "porosity.csv");
+    std::fprintf(porosity_log_, "stage,step,time");
+    for (std::size_t k = 0; k < spheres_measured.size(); ++k) std::fprintf(porosity_log_, ",porosity_%zu", k);
+    std::fprintf(porosity_log_, ",porosity_mean\n");
+    std::fflush(porosity_log_);
+  }
   if (scenario_.output.breaks) breaks_ = std::make_unique<BreakLogWriter>(dir_ / "breaks.csv");
   if (!quiet_) {
     std::printf("ballast: %s: %lld spheres, %zu walls, %zu bonds, dt %.4g s (critical %.4g s), %d rank(s)\n",
@@ -147,8 +168,19 @@ void RunOutput::write_row(const System& system, const StageProgress& progress) {
   system.reducer().sum(std::span<double>(ledger, 5));
   const EnergyLedger energy{ledger[0], ledger[1], ledger[2], ledger[3], ledger[4]};
   write_breaks(system);
+  const std::vector<double> porosity = porosity_now(system);  // collective
   if (!root_) return;
-  series_->write(system, progress, stats, energy, ratio);
+  series_->write(system, progress, stats, energy, ratio, porosity);
+}
+
+std::vector<double> RunOutput::porosity_now(const System& system) const {
+  std::vector<MeasureSphere> spheres;
+  for (const auto& p : scenario_.output.porosity_spheres) spheres.push_back({p.center, p.radius});
+  return spheres.empty() ? std::vector<double>{} : measure_porosity(system, spheres);
+}
+
+RunOutput::~RunOutput() {
+  if (porosity_log_) std::fclose(porosity_log_);
 }
 
 void RunOutput::write_breaks(const System& system) {
@@ -196,6 +228,23 @@ void RunOutput::progress_line(const System& system, const StageProgress& progres
 
 void RunOutput::stage_finished(const System& system, const StageProgress& progress, bool met) {
   write_row(system, progress);
+  const std::vector<double> porosity = porosity_now(system);  // collective
+  if (root_ && porosity_log_ != nullptr) {
+    double mean = 0.0, lo = 1.0, hi = 0.0;
+    std::fprintf(porosity_log_, "%s,%lld,%.10g", progress.stage->name.c_str(), static_cast<long long>(system.step),
+                 system.time);
+    for (double p : porosity) {
+      std::fprintf(porosity_log_, ",%.8g", p);
+      mean += p / static_cast<double>(porosity.size());
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
+    std::fprintf(porosity_log_, ",%.8g\n", mean);
+    std::fflush(porosity_log_);
+    if (!quiet_)
+      std::printf("porosity after stage '%s': %.4f (%zu spheres, %.4f to %.4f)\n", progress.stage->name.c_str(), mean,
+                  porosity.size(), lo, hi);
+  }
   if (!root_ || quiet_) return;
   const double elapsed = std::chrono::duration<double>(Clock::now() - stage_start_).count();
   std::printf("stage '%s' %s after %lld steps (%.1f s)\n", progress.stage->name.c_str(),

@@ -18,16 +18,18 @@ void prepare_output_directory(const std::filesystem::path& dir, bool overwrite);
 /// CSV writer of one row per output step: step, time, stage, energies, counts, wall state.
 class TimeSeriesWriter {
  public:
-  TimeSeriesWriter(const std::filesystem::path& file, const System& system);
+  /// `porosity_columns`: number of measurement spheres (a column each, then their mean).
+  TimeSeriesWriter(const std::filesystem::path& file, const System& system, std::size_t porosity_columns = 0);
   ~TimeSeriesWriter();
   TimeSeriesWriter(const TimeSeriesWriter&) = delete;
   TimeSeriesWriter& operator=(const TimeSeriesWriter&) = delete;
   void write(const System& system, const StageProgress& progress, const SystemStats& stats, const EnergyLedger& e,
-             double ratio);
+             double ratio, const std::vector<double>& porosity = {});
 
  private:
   std::FILE* out_ = nullptr;
   std::filesystem::path path_;
+  std::size_t porosity_columns_ = 0;
 };
 
 /// CSV writer of bond failures.
@@ -53,12 +55,17 @@ class RunOutput final : public RunObserver {
   void step_done(const System& system, const StageProgress& progress) override;
   void stage_finished(const System& system, const StageProgress& progress, bool met) override;
   void run_finished(const System& system) override;
+  ~RunOutput() override;
+  RunOutput(const RunOutput&) = delete;
+  RunOutput& operator=(const RunOutput&) = delete;
 
  private:
   using Clock = std::chrono::steady_clock;
   void progress_line(const System& system, const StageProgress& progress);
   /// Reduces the statistics on every rank (collective), then rank 0 writes a row.
   void write_row(const System& system, const StageProgress& progress);
+  /// Porosity in the scenario's measurement spheres (collective; empty without spheres).
+  [[nodiscard]] std::vector<double> porosity_now(const System& system) const;
 
   const spec::Scenario& scenario_;
   std::filesystem::path dir_;
@@ -66,6 +73,7 @@ class RunOutput final : public RunObserver {
   bool root_ = true;
   std::unique_ptr<TimeSeriesWriter> series_;
   std::unique_ptr<BreakLogWriter> breaks_;
+  std::FILE* porosity_log_ = nullptr;  ///< porosity.csv: one row per stage end (rank 0)
   Clock::time_point run_start_, stage_start_, last_progress_;
   std::int64_t run_start_step_ = 0;
   double spheres_ = 0.0;  ///< global sphere count, for rates

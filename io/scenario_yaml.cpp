@@ -287,8 +287,43 @@ spec::ClusterSource read_cluster(const MapReader& m) {
   return src;
 }
 
+// Many clusters: templates (and shares), a grading in a size measure, a box and a porosity or count.
+spec::ClusterAssemblySource read_clusters(const MapReader& m) {
+  spec::ClusterAssemblySource src;
+  const std::string tpath = m.path("templates");
+  const YAML::Node& list = yaml::require_list(m.ctx(), m.at("templates"), tpath, 1);
+  for (std::size_t i = 0; i < list.size(); ++i)
+    src.template_files.push_back(m.ctx().resolve_path(yaml::read_string(m.ctx(), list[i], element_path(tpath, i))));
+  if (m.has("shares")) {
+    const std::string path = m.path("shares");
+    const YAML::Node& sh = yaml::require_list(m.ctx(), m.at("shares"), path, 1);
+    if (sh.size() != list.size()) m.fail("shares", "expected one share per template (" + std::to_string(list.size()) + ")");
+    double sum = 0.0;
+    for (std::size_t i = 0; i < sh.size(); ++i) {
+      src.shares.push_back(yaml::read_number(m.ctx(), sh[i], element_path(path, i), Range::non_negative, ""));
+      sum += src.shares.back();
+    }
+    if (!(sum > 0.0)) m.fail("shares", "the shares must not all be zero");
+  }
+  src.psd = read_psd(m.ctx(), m.at("psd"), m.path("psd"));
+  if (m.has("size_measure"))
+    src.size_measure = static_cast<spec::ClusterAssemblySource::SizeMeasure>(
+        m.choice("size_measure", {"enclosing", "volume", "sieve"}));
+  src.lo = m.vec3("lo", "m");
+  src.hi = m.vec3("hi", "m");
+  check_box(m, src.lo, src.hi);
+  if (m.has("porosity") == m.has("count"))
+    m.fail(m.has("count") ? "count" : "", "give exactly one of porosity or count");
+  src.porosity = m.opt_number("porosity", Range::open_fraction, "");
+  src.count = m.opt_integer("count", 1);
+  src.max_attempts = m.integer_or("max_attempts", 1, src.max_attempts);
+  if (m.has("mass")) src.union_mass = m.choice("mass", {"union", "spheres"}) == 0;
+  return src;
+}
+
 spec::ParticleSource read_source(const MapReader& m, const Names& names) {
-  static const std::vector<std::string> kinds{"explicit", "lattice", "random", "lammps_data", "cluster"};
+  static const std::vector<std::string> kinds{"explicit", "lattice", "random", "lammps_data", "cluster",
+                                              "clusters"};
   const std::size_t kind = m.choice("type", kinds);
   const std::string what = "particle type '" + kinds[kind] + "'";
   switch (kind) {
@@ -310,9 +345,14 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
                "read_velocities"},
               what);
       break;
-    default:
+    case 4:
       m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "template", "size", "center",
                "rotation_deg", "body"},
+              what);
+      break;
+    default:
+      m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "templates", "shares", "psd",
+               "size_measure", "lo", "hi", "porosity", "count", "max_attempts", "mass"},
               what);
   }
   spec::ParticleSource src;
@@ -327,7 +367,8 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
     case 1: src.kind = read_lattice(m); break;
     case 2: src.kind = read_random(m); break;
     case 3: src.kind = read_lammps(m, names); break;
-    default: src.kind = read_cluster(m);
+    case 4: src.kind = read_cluster(m); break;
+    default: src.kind = read_clusters(m);
   }
   return src;
 }
@@ -574,13 +615,23 @@ void read_decomposition(const MapReader& top, spec::Scenario& s) {
 void read_output(const MapReader& top, spec::Scenario& s) {
   if (!top.has("output")) return;
   const MapReader m(top.ctx(), top.at("output"), top.path("output"));
-  m.allow({"directory", "timeseries_every", "breaks", "progress_seconds", "snapshot_every"}, "the output");
+  m.allow({"directory", "timeseries_every", "breaks", "progress_seconds", "snapshot_every", "porosity_spheres"},
+          "the output");
   s.output.directory = m.string_or("directory", s.output.directory);
   s.output.timeseries_every = m.integer_or("timeseries_every", 1, s.output.timeseries_every);
   s.output.breaks = m.boolean_or("breaks", s.output.breaks);
   s.output.progress_seconds =
       m.number_or("progress_seconds", Range::non_negative, "s", s.output.progress_seconds);
   s.output.snapshot_every = m.integer_or("snapshot_every", 0, s.output.snapshot_every);
+  if (m.has("porosity_spheres")) {
+    const std::string path = m.path("porosity_spheres");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("porosity_spheres"), path, 1);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const MapReader e(m.ctx(), list[i], element_path(path, i));
+      e.allow({"center", "radius"}, "a porosity sphere");
+      s.output.porosity_spheres.push_back({e.vec3("center", "m"), e.number("radius", Range::positive, "m")});
+    }
+  }
 }
 
 // Calls `read(element_reader)` for each mapping in the optional list at `key`.

@@ -1,5 +1,6 @@
 #include "engine/scenario/builder.hpp"
 
+#include "engine/generate/cluster_assembly.hpp"
 #include "engine/generate/cluster_template.hpp"
 #include "engine/generate/packing.hpp"
 #include "engine/walls/stl_reader.hpp"
@@ -68,6 +69,30 @@ std::vector<GradingPoint> grading_of(const spec::RandomSource& r) {
   std::vector<GradingPoint> g;
   for (const auto& p : r.psd) g.push_back({p.size, p.percent_passing});
   return g;
+}
+
+ClusterAssembly build_assembly(const spec::ClusterAssemblySource& s, std::mt19937_64& rng, const std::string& key) {
+  ClusterAssemblyRequest req;
+  for (std::size_t k = 0; k < s.template_files.size(); ++k) {
+    try {
+      req.templates.push_back(read_template_csv(s.template_files[k]));
+    } catch (const std::exception& e) {
+      fail(key + ".templates[" + std::to_string(k) + "]", e.what());
+    }
+  }
+  req.shares = s.shares;
+  for (const auto& p : s.psd) req.grading.push_back({p.size, p.percent_passing});
+  req.measure = static_cast<ClusterSizeMeasure>(s.size_measure);
+  req.lo = s.lo;
+  req.hi = s.hi;
+  req.porosity = s.porosity;
+  req.count = s.count;
+  req.max_attempts = s.max_attempts;
+  try {
+    return generate_cluster_assembly(req, rng);
+  } catch (const std::exception& e) {
+    fail(key, e.what());
+  }
 }
 
 }  // namespace
@@ -152,11 +177,11 @@ void build_system(const spec::Scenario& sc, System& sys) {
     if (const auto* c = std::get_if<spec::ClusterSource>(&src.kind)) next_body = std::max(next_body, c->body + 1);
   }
   auto add_sphere = [&](const Vec3& x, double r, MaterialIndex mat, BodyId body, const spec::SphereState& st,
-                        const std::string& key) {
+                        const std::string& key, double mass_factor = 1.0) {
     const double rho = sys.laws.material_density[static_cast<std::size_t>(mat)];
     if (!(rho > 0.0)) fail(key, "material '" + sys.laws.material_names[static_cast<std::size_t>(mat)] +
                                     "' has no density, so it cannot make spheres");
-    const std::size_t i = sys.particles.add(next_id++, x, r, sphere_mass(rho, r), mat, body);
+    const std::size_t i = sys.particles.add(next_id++, x, r, mass_factor * sphere_mass(rho, r), mat, body);
     sys.particles.v[i] = st.velocity;
     sys.particles.w[i] = st.angular_velocity;
     sys.particles.fixity[i] = st.fixity;
@@ -192,6 +217,14 @@ void build_system(const spec::Scenario& sc, System& sys) {
               const BodyId body = s.body >= 0 ? s.body : next_body++;
               for (const auto& seed : place_cluster(t, s.size, s.center, q))
                 add_sphere(seed.x, seed.radius, mat, body, src.state, key);
+            } else if constexpr (std::is_same_v<S, spec::ClusterAssemblySource>) {
+              const ClusterAssembly a = build_assembly(s, rng, key);
+              for (const auto& c : a.clusters) {
+                const BodyId body = next_body++;
+                for (std::size_t i = c.first_sphere; i < c.first_sphere + c.sphere_count; ++i)
+                  add_sphere(a.spheres[i].x, a.spheres[i].radius, mat, body, src.state, key,
+                             s.union_mass ? c.fill : 1.0);
+              }
             } else if constexpr (std::is_same_v<S, spec::LatticeSource>) {
               const auto seeds = s.kind == spec::LatticeSource::Kind::cubic
                                      ? cubic_lattice(s.lo, s.hi, s.radius, s.spacing)

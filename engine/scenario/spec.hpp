@@ -127,11 +127,30 @@ struct ClusterSource {
   BodyId body = -1;
 };
 
+/// Many breakable clusters (002's 960-stone assembly): templates in shares, sizes by mass from a
+/// grading, random orientations, placed without overlap in a box (engine/generate/cluster_assembly).
+struct ClusterAssemblySource {
+  enum class SizeMeasure { enclosing, volume, sieve };
+  std::vector<std::string> template_files;
+  std::vector<double> shares;            ///< by number, one per template; empty = equal
+  std::vector<SievePoint> psd;           ///< by mass, in the measure `size_measure`
+  SizeMeasure size_measure = SizeMeasure::sieve;  ///< what a sieve size means on a cluster
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  std::optional<double> porosity;        ///< 1 - union volume of the clusters / box volume
+  std::optional<std::int64_t> count;     ///< or a number of clusters
+  std::int64_t max_attempts = 100000;    ///< placement tries per cluster
+  /// true: a cluster weighs density x its union volume (each sphere's mass scaled by the template's
+  /// union / summed sphere volume); false: every sphere has its full mass (overlaps count twice).
+  bool union_mass = true;
+};
+
 /// A source of spheres of one material.
 struct ParticleSource {
   std::string material;  ///< ignored by LammpsDataSource (it maps types)
   SphereState state;
-  std::variant<ExplicitSource, LatticeSource, RandomSource, LammpsDataSource, ClusterSource> kind;
+  std::variant<ExplicitSource, LatticeSource, RandomSource, LammpsDataSource, ClusterSource,
+               ClusterAssemblySource>
+      kind;
 };
 
 /// Infinite plane through `point`; spheres live on the side `normal` points to.
@@ -244,6 +263,12 @@ struct MassScaling {
   std::optional<double> target_step;  ///< or: scale each sphere so its critical step is this, s
 };
 
+/// A porosity measurement sphere (PFC `measure`).
+struct PorositySphere {
+  Vec3 center = Vec3::Zero();
+  double radius = 0.0;  ///< m
+};
+
 /// Output files and progress.
 struct Output {
   std::string directory = "out";
@@ -251,6 +276,8 @@ struct Output {
   bool breaks = true;                    ///< write the bond-break event log
   double progress_seconds = 10.0;        ///< wall-clock seconds between progress lines
   std::int64_t snapshot_every = 0;       ///< steps between per-rank HDF5 snapshots (0 = none)
+  /// Porosity measured in these spheres at every stage end (porosity.csv) and in the time series.
+  std::vector<PorositySphere> porosity_spheres;
 };
 
 /// How the domain is split among MPI ranks (ignored on one rank).
