@@ -113,7 +113,7 @@ std::vector<spec::Material> read_materials(const Context& ctx, const YAML::Node&
 
 spec::Contact read_contact(const MapReader& m, const Names& names) {
   m.allow({"materials", "kn", "ks", "emod", "kratio", "damping_normal", "damping_shear",
-           "gamma_normal", "gamma_shear", "friction", "no_tension"},
+           "gamma_normal", "gamma_shear", "friction", "no_tension", "same_body"},
           "a contact");
   spec::Contact c;
   std::tie(c.material_a, c.material_b) = read_material_pair(m, names);
@@ -132,6 +132,7 @@ spec::Contact read_contact(const MapReader& m, const Names& names) {
   c.gamma_shear = m.number_or("gamma_shear", Range::non_negative, "1/s", 0.0);
   c.friction = m.number("friction", Range::non_negative, "");
   c.no_tension = m.boolean_or("no_tension", false);
+  c.same_body = m.boolean_or("same_body", true);
   return c;
 }
 

@@ -26,6 +26,9 @@ struct LinearContactLaw {
   double gamma_s = 0.0;        ///< shear dashpot per effective mass, 1/s
   double mu = 0.0;             ///< friction coefficient
   bool no_tension = false;     ///< clamp the total normal force at zero
+  /// false: spheres of the same body (cluster, body >= 0) do not touch; the overlaps of a cluster
+  /// template are its shape, not a deformation, and its bonds carry every force inside it.
+  bool same_body = true;
 
   friend bool operator==(const LinearContactLaw&, const LinearContactLaw&) = default;
 

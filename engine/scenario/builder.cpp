@@ -49,6 +49,7 @@ LinearContactLaw make_contact_law(const spec::Contact& c, const std::string& key
   law.gamma_s = c.gamma_shear;
   law.mu = c.friction;
   law.no_tension = c.no_tension;
+  law.same_body = c.same_body;
   return law;
 }
 

@@ -37,6 +37,7 @@ struct Contact {
   double gamma_shear = 0.0;     ///< shear dashpot as damping rate per effective mass, 1/s
   double friction = 0.0;        ///< Coulomb coefficient mu
   bool no_tension = false;      ///< clamp the total normal force at zero (PFC dp_mode 1)
+  bool same_body = true;        ///< false: spheres of one body (cluster) never touch each other
 };
 
 /// Linear parallel bond (Potyondy & Cundall 2004, PFC5 form) between two materials.

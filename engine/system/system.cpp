@@ -306,7 +306,7 @@ const LinearContactLaw* System::uniform_contact_law() {
     for (std::size_t b = 0; b < nmat && material_present_[a] != 0; ++b) {
       if (material_present_[b] == 0) continue;
       const LinearContactLaw* law = laws.contact(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
-      if (law == nullptr || law->deformability) return nullptr;
+      if (law == nullptr || law->deformability || !law->same_body) return nullptr;
       if (first == nullptr) first = law;
       else if (!(*law == *first)) return nullptr;
     }
@@ -325,6 +325,7 @@ void System::compute_contacts(double dt) {
   sphere_contacts(dt, [this, &p](std::size_t i, std::size_t j) {
     const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
     if (law == nullptr) return PairLaw{};
+    if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) return PairLaw{};
     return PairLaw{law, law->normal_stiffness(p.radius[i], p.radius[j]), law->shear_stiffness(p.radius[i], p.radius[j])};
   });
 }

@@ -71,6 +71,7 @@ void System::sphere_stiffness(std::vector<double>& k_tran, std::vector<double>& 
       if ((p.x[j] - p.x[i]).squaredNorm() >= rs * rs) continue;
       const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
       if (law == nullptr) continue;
+      if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
       const double kn = law->normal_stiffness(p.radius[i], p.radius[j]);
       const double ks = law->shear_stiffness(p.radius[i], p.radius[j]);
       const double kt = std::max(kn, ks);
@@ -195,6 +196,7 @@ SystemStats System::stats() const {
       if (r >= rs) continue;
       const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
       if (law == nullptr) continue;
+      if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
       ++counts[1];
       const double kn = law->normal_stiffness(p.radius[i], p.radius[j]);
       const double ks = law->shear_stiffness(p.radius[i], p.radius[j]);

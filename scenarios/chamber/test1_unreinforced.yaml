@@ -22,7 +22,9 @@ materials:
 contacts:
   # Table 1 linear contact; the chamber walls and the sleeper (the loading-wall parameters of the
   # calibration) use the same law.
-  - {materials: [ballast, ballast], emod: 1.2e9, kratio: 1.0, friction: 0.28}
+  # same_body false: the spheres of one cluster overlap by construction (its shape); they do not
+  # touch each other, and the bonds carry every force inside a cluster (README).
+  - {materials: [ballast, ballast], emod: 1.2e9, kratio: 1.0, friction: 0.28, same_body: false}
   - {materials: [ballast, chamber], emod: 1.2e9, kratio: 1.0, friction: 0.28}
   - {materials: [ballast, sleeper], emod: 1.2e9, kratio: 1.0, friction: 0.28}
 bonds:
@@ -53,24 +55,32 @@ walls:
   - {name: sleeper, material: sleeper, type: box, lo: [0.1, 0.0, 0.405], hi: [0.35, 0.35, 0.505], area: 0.0875}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
-  # Settle under gravity. The sleeper follows the ballast down with a 2 kPa seating pressure
-  # (about a sleeper's weight), so it is seated when the ballast comes to rest.
-  - name: settle
-    solve_ratio: 2.0e-3
-    max_steps: 150000
+  # Settle under gravity. Density scaling slows a free fall by the sphere's mass factor (weights
+  # keep their physical mass), so the pour runs at 10 g, which gives about the physical fall in
+  # scaled time; then the ballast relaxes at 1 g. The sleeper follows the ballast down with a 2 kPa
+  # seating pressure (about a sleeper's weight), so it is seated when the ballast comes to rest.
+  - name: pour
+    solve_ratio: 5.0e-3
+    max_steps: 30000
     local_damping: 0.7
+    gravity: [0, 0, -98.1]
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
-  # Monotonic loading: 45 mm at 0.05 m/s (scaled time; the seed's 0.02 mm/s is real time).
+  - name: settle
+    solve_ratio: 1.0e-3
+    max_steps: 20000
+    local_damping: 0.7
+  # Monotonic loading: 45 mm at 0.02 m/s in scaled time (the seed's 0.02 mm/s is real time); the
+  # inertia number this gives is in the README.
   - name: monotonic
     travel: {wall: sleeper, distance: 0.045}
     wall_motion:
-      sleeper: {type: velocity, velocity: [0, 0, -0.05]}
+      sleeper: {type: velocity, velocity: [0, 0, -0.02]}
 output:
   directory: out/chamber_test1
   timeseries_every: 1000
   progress_seconds: 30
-  snapshot_every: 20000
+  snapshot_every: 5000
   # Six 300 mm measurement spheres, evenly spread (3 x 2) at mid-depth of a 300 mm layer, as the
   # seed; they reach past the walls and the surface, where PFC counts empty space as void.
   porosity_spheres:
