@@ -1,9 +1,9 @@
-# Tiny ballast chamber for CI (tests/io/chamber_tiny_slow_test.cpp): 48 clusters of the Table 8
-# grading times 0.6 in a 100 x 80 mm box, a 56 mm sleeper; a few hundred steps of monotonic push
+# Tiny ballast chamber for CI (tests/io/chamber_tiny_slow_test.cpp): 24 clusters of the Table 8
+# grading times 0.6 in an 80 x 64 mm box, a 45 mm sleeper; a few hundred steps of monotonic push
 # and one cycle. A smoke test of the whole chain, not a physical result.
 name: chamber_ci_tiny
 seed: 3
-domain: {lo: [-0.003, -0.003, -0.003], hi: [0.103, 0.083, 0.19]}
+domain: {lo: [-0.003, -0.003, -0.003], hi: [0.083, 0.067, 0.19]}
 gravity: [0, 0, -9.81]
 timestep: {safety: 0.8}
 mass_scaling: {target_step: 6.0e-6}
@@ -28,34 +28,35 @@ particles:
     psd: [{size: 0.0159, passing: 0}, {size: 0.0225, passing: 25}, {size: 0.0318, passing: 90},
           {size: 0.0348, passing: 100}]
     lo: [0, 0, 0]
-    hi: [0.1, 0.08, 0.13]
-    count: 48
+    hi: [0.08, 0.064, 0.13]
+    count: 24
+    velocity: [0, 0, -0.5]
 walls:
-  - {name: floor, material: chamber, type: plane, point: [0, 0, 0], normal: [0, 0, 1], area: 0.008}
+  - {name: floor, material: chamber, type: plane, point: [0, 0, 0], normal: [0, 0, 1], area: 0.00512}
   - {name: west, material: chamber, type: plane, point: [0, 0, 0], normal: [1, 0, 0]}
-  - {name: east, material: chamber, type: plane, point: [0.1, 0, 0], normal: [-1, 0, 0]}
+  - {name: east, material: chamber, type: plane, point: [0.08, 0, 0], normal: [-1, 0, 0]}
   - {name: south, material: chamber, type: plane, point: [0, 0, 0], normal: [0, 1, 0]}
-  - {name: north, material: chamber, type: plane, point: [0, 0.08, 0], normal: [0, -1, 0]}
-  - {name: sleeper, material: sleeper, type: box, lo: [0.022, 0.0, 0.133], hi: [0.078, 0.08, 0.18],
-     area: 0.00448}
+  - {name: north, material: chamber, type: plane, point: [0, 0.064, 0], normal: [0, -1, 0]}
+  - {name: sleeper, material: sleeper, type: box, lo: [0.0178, 0.0, 0.133], hi: [0.0622, 0.064, 0.18],
+     area: 0.00284}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
   # Poured at 50 g (the scaled masses fall slowly; a smoke test, not physics), relaxed at 1 g.
   - name: pour
     solve_ratio: 1.0e-2
-    max_steps: 3000
+    max_steps: 4000
     local_damping: 0.7
     gravity: [0, 0, -490.5]
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
     solve_ratio: 2.0e-3
-    max_steps: 1500
+    max_steps: 1000
     local_damping: 0.7
   - name: monotonic
-    steps: 600
+    steps: 500
     wall_motion:
-      sleeper: {type: velocity, velocity: [0, 0, -0.2]}
+      sleeper: {type: velocity, velocity: [0, 0, -0.5]}
   - name: preload
     steps: 300
     wall_motion:
@@ -71,5 +72,5 @@ output:
   timeseries_every: 50
   progress_seconds: 10
   porosity_spheres:
-    - {center: [0.03, 0.04, 0.025], radius: 0.02}
-    - {center: [0.07, 0.04, 0.025], radius: 0.02}
+    - {center: [0.025, 0.032, 0.022], radius: 0.018}
+    - {center: [0.055, 0.032, 0.022], radius: 0.018}

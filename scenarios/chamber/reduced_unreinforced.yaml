@@ -44,15 +44,20 @@ stages:
   - {name: bond, steps: 1, install_bonds: true}
   - name: pour
     solve_ratio: 5.0e-3
-    max_steps: 8000
+    max_steps: 16000
     local_damping: 0.7
     gravity: [0, 0, -98.1]
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
     solve_ratio: 1.0e-3
-    max_steps: 4000
+    max_steps: 8000
     local_damping: 0.7
+  # Seat the sleeper at 10 kPa before loading: the ballast may still be creeping down.
+  - name: seat
+    steps: 2000
+    wall_motion:
+      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 0.2}
   - name: monotonic
     travel: {wall: sleeper, distance: 0.005}
     max_steps: 12000

@@ -70,6 +70,11 @@ stages:
     solve_ratio: 1.0e-3
     max_steps: 20000
     local_damping: 0.7
+  # Seat the sleeper at 10 kPa before loading: the ballast may still be creeping down.
+  - name: seat
+    steps: 3000
+    wall_motion:
+      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 0.2}
   # Cyclic loading (Sadeghi 2008, 002 Tables 3-4): 150 kPa peak. The minimum of the cycle is not
   # given; 10 kPa keeps the sleeper seated. Mean (peak + min) / 2 = 80 kPa, amplitude
   # (peak - min) / 2 = 70 kPa: another minimum is --set stages.cyclic.wall_motion.sleeper.target_stress=...

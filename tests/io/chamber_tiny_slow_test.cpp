@@ -1,0 +1,88 @@
+// The tiny ballast chamber (scenarios/chamber/ci_tiny.yaml) end to end: clusters generated, bonded,
+// poured and settled, pushed by the sleeper and cycled once. Checks the chain, not the physics:
+// a settled porosity in a plausible band, the sleeper picking up load as it settles during the
+// monotonic push, and a breakage count that never decreases.
+#include "engine/analysis/porosity.hpp"
+#include "engine/scenario/builder.hpp"
+#include "engine/scenario/runner.hpp"
+#include "io/scenario_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace ballast::io {
+namespace {
+
+/// Records the sleeper's settlement and pressure, and the breakage count, every few steps.
+class Recorder final : public RunObserver {
+ public:
+  struct Row {
+    std::string stage;
+    double settlement = 0.0;  ///< m, downwards
+    double pressure = 0.0;    ///< Pa, contact force on the sleeper / its area
+    std::size_t breaks = 0;
+  };
+  std::vector<Row> rows;
+  std::vector<double> porosity_after_settle;
+  std::vector<MeasureSphere> spheres;
+
+  void step_done(const System& sys, const StageProgress& p) override {
+    if (p.steps % 20 == 0) record(sys, p);
+  }
+  void stage_finished(const System& sys, const StageProgress& p, bool /*met*/) override {
+    record(sys, p);
+    if (p.stage->name == "settle") porosity_after_settle = measure_porosity(sys, spheres);
+  }
+
+ private:
+  void record(const System& sys, const StageProgress& p) {
+    for (const auto& w : sys.walls) {
+      if (w.name() != "sleeper") continue;
+      rows.push_back({p.stage->name, -w.displacement().z(), w.force.z() / w.area(), sys.bonds.breaks.size()});
+    }
+  }
+};
+
+TEST(ChamberTiny, SettlesPushesAndCycles) {
+  const spec::Scenario sc = load_scenario(std::string(BALLAST_SOURCE_DIR) + "/scenarios/chamber/ci_tiny.yaml");
+  System sys;
+  build_system(sc, sys);
+  ScenarioRunner runner(sc, sys);
+  Recorder rec;
+  for (const auto& s : sc.output.porosity_spheres) rec.spheres.push_back({s.center, s.radius});
+  runner.run(rec);
+
+  // A packing of angular stones measured inside the layer: between a dense random packing of
+  // spheres (0.36) and the loosest stable stone packings (~0.7).
+  ASSERT_EQ(rec.porosity_after_settle.size(), 2u);
+  for (double p : rec.porosity_after_settle) {
+    EXPECT_GT(p, 0.3);
+    EXPECT_LT(p, 0.75);
+  }
+  // Monotonic push: the sleeper moves down and picks up load as it does: the mean pressure over
+  // the second half of the push is well above the seating pressure at its start (2 kPa servo),
+  // and so is the pressure at the end. (Pressure against settlement is too noisy in a box two
+  // stones deep for a slope test.)
+  std::vector<Recorder::Row> mono;
+  for (const auto& r : rec.rows)
+    if (r.stage == "monotonic") mono.push_back(r);
+  ASSERT_GE(mono.size(), 10u);
+  EXPECT_GT(mono.back().settlement, mono.front().settlement + 1e-3);
+  double late = 0.0;
+  const std::size_t half = mono.size() / 2;
+  for (std::size_t k = half; k < mono.size(); ++k) late += mono[k].pressure / static_cast<double>(mono.size() - half);
+  EXPECT_GT(late, mono.front().pressure + 2.0e4);
+  EXPECT_GT(mono.back().pressure, mono.front().pressure + 1.0e4);
+  // Cycles ran, and breakages only accumulate.
+  bool cycled = false;
+  for (std::size_t k = 1; k < rec.rows.size(); ++k) {
+    EXPECT_GE(rec.rows[k].breaks, rec.rows[k - 1].breaks);
+    cycled = cycled || rec.rows[k].stage == "cyclic";
+  }
+  EXPECT_TRUE(cycled);
+}
+
+}  // namespace
+}  // namespace ballast::io
