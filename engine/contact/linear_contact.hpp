@@ -28,6 +28,9 @@ struct LinearContactLaw {
   double mu = 0.0;             ///< friction coefficient
   bool no_tension = false;     ///< clamp the total normal force at zero
   ContactEffects effects;      ///< extensions beyond the linear law (all off by default)
+  /// false: spheres of the same body (cluster, body >= 0) do not touch; the overlaps of a cluster
+  /// template are its shape, not a deformation, and its bonds carry every force inside it.
+  bool same_body = true;
 
   friend bool operator==(const LinearContactLaw&, const LinearContactLaw&) = default;
 
