@@ -138,7 +138,7 @@ spec::Contact read_contact(const MapReader& m, const Names& names) {
 spec::Bond read_bond(const MapReader& m, const Names& names) {
   m.allow({"materials", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
            "tensile_strength", "cohesion", "friction_angle_deg", "moment_factor",
-           "same_body_only"},
+           "same_body_only", "incremental_contact"},
           "a bond");
   spec::Bond b;
   std::tie(b.material_a, b.material_b) = read_material_pair(m, names);
@@ -158,6 +158,7 @@ spec::Bond read_bond(const MapReader& m, const Names& names) {
   b.friction_angle = phi * degree;
   b.moment_factor = m.number_or("moment_factor", Range::fraction, "", 1.0);
   b.same_body_only = m.boolean_or("same_body_only", true);
+  b.incremental_contact = m.boolean_or("incremental_contact", false);
   return b;
 }
 
@@ -282,6 +283,10 @@ spec::ClusterSource read_cluster(const MapReader& m) {
   src.template_file = m.ctx().resolve_path(m.string("template"));
   src.size = m.number("size", Range::positive, "m");
   src.center = m.vec3("center", "m");
+  if (m.has("orientation")) {
+    static const std::vector<std::string> poses{"template", "rest"};
+    src.orientation = static_cast<spec::ClusterSource::Orientation>(m.choice("orientation", poses));
+  }
   src.rotation = m.vec3_or("rotation_deg", "degrees", Vec3::Zero()) * degree;
   src.body = m.integer_or("body", 0, -1);
   return src;
@@ -312,7 +317,7 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
       break;
     default:
       m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "template", "size", "center",
-               "rotation_deg", "body"},
+               "orientation", "rotation_deg", "body"},
               what);
   }
   spec::ParticleSource src;
@@ -441,22 +446,22 @@ spec::Wall read_wall(const MapReader& m, Names& names) {
   const std::size_t kind = m.choice("type", kinds);
   const std::string what = "wall type '" + kinds[kind] + "'";
   switch (kind) {
-    case 0: m.allow({"name", "material", "type", "area", "motion", "point", "normal"}, what); break;
-    case 1: m.allow({"name", "material", "type", "area", "motion", "vertices"}, what); break;
+    case 0: m.allow({"name", "material", "type", "area", "motion", "enabled", "point", "normal"}, what); break;
+    case 1: m.allow({"name", "material", "type", "area", "motion", "enabled", "vertices"}, what); break;
     case 2:
-      m.allow({"name", "material", "type", "area", "motion", "file", "scale", "offset"}, what);
+      m.allow({"name", "material", "type", "area", "motion", "enabled", "file", "scale", "offset"}, what);
       break;
-    case 3: m.allow({"name", "material", "type", "area", "motion", "lo", "hi"}, what); break;
+    case 3: m.allow({"name", "material", "type", "area", "motion", "enabled", "lo", "hi"}, what); break;
     case 4:
-      m.allow({"name", "material", "type", "area", "motion", "center", "axis", "radius"}, what);
+      m.allow({"name", "material", "type", "area", "motion", "enabled", "center", "axis", "radius"}, what);
       break;
     case 5:
-      m.allow({"name", "material", "type", "area", "motion", "apex", "axis", "radius", "height",
+      m.allow({"name", "material", "type", "area", "motion", "enabled", "apex", "axis", "radius", "height",
                "capped"},
               what);
       break;
     default:
-      m.allow({"name", "material", "type", "area", "motion", "base", "axis", "radius", "height"},
+      m.allow({"name", "material", "type", "area", "motion", "enabled", "base", "axis", "radius", "height"},
               what);
   }
   spec::Wall w;
@@ -467,16 +472,32 @@ spec::Wall read_wall(const MapReader& m, Names& names) {
                               "material");
   w.geometry = read_geometry(m, kind);
   w.area = m.number_or("area", Range::non_negative, "m^2", 0.0);
+  w.enabled = m.boolean_or("enabled", true);
   if (m.has("motion")) w.motion = read_motion(MapReader(m.ctx(), m.at("motion"), m.path("motion")), w.area);
   names.walls.push_back(w.name);
   names.wall_areas.push_back(w.area);
   return w;
 }
 
+// A list of defined wall names, each at most once (empty if the key is absent).
+std::vector<std::string> read_wall_list(const MapReader& m, std::string_view key, const Names& names) {
+  std::vector<std::string> out;
+  if (!m.has(key)) return out;
+  const std::string path = m.path(key);
+  const YAML::Node& list = yaml::require_list(m.ctx(), m.at(key), path, 1);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string name = read_reference(m.ctx(), list[i], element_path(path, i), names.walls, "wall");
+    if (index_of(out, name) != out.size())
+      m.ctx().fail(list[i], element_path(path, i), "wall '" + name + "' is listed twice");
+    out.push_back(name);
+  }
+  return out;
+}
+
 spec::Stage read_stage(const MapReader& m, const Names& names, bool have_bonds,
                        std::vector<std::string>& stage_names) {
   m.allow({"name", "steps", "duration", "solve_ratio", "travel", "max_steps", "wall_motion",
-           "install_bonds", "zero_velocities", "local_damping", "gravity"},
+           "enable_walls", "disable_walls", "install_bonds", "zero_velocities", "local_damping", "gravity"},
           "a stage");
   spec::Stage st;
   st.name = m.string("name");
@@ -507,6 +528,11 @@ spec::Stage read_stage(const MapReader& m, const Names& names, bool have_bonds,
       st.wall_motion.emplace_back(entry.key, read_motion(MapReader(m.ctx(), entry.value, path), area));
     }
   }
+  st.enable_walls = read_wall_list(m, "enable_walls", names);
+  st.disable_walls = read_wall_list(m, "disable_walls", names);
+  for (const auto& name : st.enable_walls)
+    if (index_of(st.disable_walls, name) != st.disable_walls.size())
+      m.fail("disable_walls", "wall '" + name + "' is both enabled and disabled by stage '" + st.name + "'");
   st.install_bonds = m.boolean_or("install_bonds", false);
   if (st.install_bonds && !have_bonds)
     m.fail("install_bonds", "install_bonds is true but the scenario defines no bonds");

@@ -218,6 +218,7 @@ void read_snapshot_state(const fs::path& file, RestoredState& state, ResumePoint
       r.velocity = Vec3(w.velocity[3 * k], w.velocity[3 * k + 1], w.velocity[3 * k + 2]);
       r.force = Vec3(w.force[3 * k], w.force[3 * k + 1], w.force[3 * k + 2]);
       r.contact_stiffness = w.contact_stiffness[k];
+      r.enabled = w.enabled[k] != 0;
       const double* q = &w.placement[9 * k];
       r.offset = Vec3(q[0], q[1], q[2]);
       r.lo = Vec3(q[3], q[4], q[5]);

@@ -64,7 +64,8 @@ void write_bonds(const h5::File& f, const BondStore& bonds) {
   state.reserve(n * state_columns.size());
   for (std::size_t k = 0; k < n; ++k) {
     const BondSection& s = bonds.section[k];
-    section.insert(section.end(), {s.radius, s.kn, s.ks, s.sigma_c, s.cohesion, s.tan_phi, s.beta});
+    section.insert(section.end(), {s.radius, s.kn, s.ks, s.sigma_c, s.cohesion, s.tan_phi, s.beta, s.overlap0,
+                                   s.contact_kn});
     const BondState& st = bonds.state[k];
     state.push_back(st.fn);
     put3(state, st.fs);
@@ -117,11 +118,13 @@ void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds
   const std::int64_t n = expected_bonds;
   const auto a = f.read<std::int64_t>("/bonds/a", 0, n);
   const auto b = f.read<std::int64_t>("/bonds/b", 0, n);
-  const auto section = f.read<double>("/bonds/section", section_columns.size(), n);
+  const auto shape = f.shape("/bonds/section");
+  const std::size_t ns = shape.size() == 2 && shape[1] == section_columns_v1 ? section_columns_v1 : section_columns.size();
+  const auto section = f.read<double>("/bonds/section", ns, n);
   const auto state = f.read<double>("/bonds/state", state_columns.size(), n);
   const auto broken = f.read<std::uint8_t>("/bonds/broken", 0, n);
   const auto body = f.read<std::int64_t>("/bonds/body", 0, n);
-  const std::size_t ns = section_columns.size(), nt = state_columns.size();
+  const std::size_t nt = state_columns.size();
   for (std::size_t k = 0; k < a.size(); ++k) {
     const double* s = &section[k * ns];
     const double* t = &state[k * nt];
@@ -130,7 +133,12 @@ void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds
     st.fs = Vec3(t[1], t[2], t[3]);
     st.mt = t[4];
     st.mb = Vec3(t[5], t[6], t[7]);
-    bonds.append(a[k], b[k], BondSection::make(s[0], s[1], s[2], s[3], s[4], s[5], s[6]), st, broken[k] != 0, body[k]);
+    BondSection sec = BondSection::make(s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
+    if (ns > section_columns_v1) {
+      sec.overlap0 = s[7];
+      sec.contact_kn = s[8];
+    }
+    bonds.append(a[k], b[k], sec, st, broken[k] != 0, body[k]);
   }
   const std::int64_t m = expected_breaks;
   const auto time = f.read<double>("/breaks/time", 0, m);
@@ -199,6 +207,7 @@ WallTable wall_table(const std::vector<Wall>& walls) {
     put3(t.velocity, w.velocity());
     put3(t.force, w.force);
     t.contact_stiffness.push_back(w.contact_stiffness);
+    t.enabled.push_back(w.enabled() ? 1 : 0);
     put3(t.placement, w.geometry().offset());
     put3(t.placement, w.geometry().lo());
     put3(t.placement, w.geometry().hi());
@@ -218,6 +227,7 @@ void write_walls(const h5::File& f, const WallTable& t) {
   f.write<double>("/walls/velocity", t.velocity, 3);
   f.write<double>("/walls/force", t.force, 3);
   f.write<double>("/walls/contact_stiffness", t.contact_stiffness);
+  f.write<std::uint8_t>("/walls/enabled", t.enabled);
   f.write<double>("/walls/placement", t.placement, 9);  // offset, lo, hi of the geometry (restart)
   f.write<double>("/walls/drive", t.drive, drive_columns.size());
   f.write_strings("/walls/drive_columns", drive_columns);
@@ -236,6 +246,9 @@ WallTable read_walls(const h5::File& f) {
   t.velocity = f.read<double>("/walls/velocity", 3, n);
   t.force = f.read<double>("/walls/force", 3, n);
   t.contact_stiffness = f.read<double>("/walls/contact_stiffness", 0, n);
+  // Snapshots written before walls could be switched off hold every wall enabled.
+  t.enabled = f.exists("/walls/enabled") ? f.read<std::uint8_t>("/walls/enabled", 0, n)
+                                         : std::vector<std::uint8_t>(static_cast<std::size_t>(n), 1);
   t.placement = f.read<double>("/walls/placement", 9, n);
   t.drive = f.read<double>("/walls/drive", drive_columns.size(), n);
   return t;

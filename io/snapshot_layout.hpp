@@ -15,7 +15,10 @@
 namespace ballast::io::layout {
 
 /// Columns of /bonds/section (the derived constants are recomputed on reading).
-inline const std::vector<std::string> section_columns = {"radius", "kn", "ks", "sigma_c", "cohesion", "tan_phi", "beta"};
+inline const std::vector<std::string> section_columns = {"radius",  "kn",   "ks",       "sigma_c",   "cohesion",
+                                                         "tan_phi", "beta", "overlap0", "contact_kn"};
+/// Section columns of snapshots written before incremental contacts (overlap0, contact_kn = 0).
+inline constexpr std::size_t section_columns_v1 = 7;
 /// Columns of /bonds/state.
 inline const std::vector<std::string> state_columns = {"fn", "fs_x", "fs_y", "fs_z", "mt", "mb_x", "mb_y", "mb_z"};
 /// Columns of /walls/drive.
@@ -41,6 +44,7 @@ struct WallTable {
   std::vector<double> drive;                          ///< drive_columns per wall
   std::vector<double> contact_stiffness;              ///< N/m, for servo gains on restart
   std::vector<double> placement;                      ///< 9 per wall: geometry offset, lo, hi
+  std::vector<std::uint8_t> enabled;                  ///< 1 = in the contact search
   [[nodiscard]] std::size_t size() const { return name.size(); }
 };
 

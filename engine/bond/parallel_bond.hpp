@@ -27,6 +27,10 @@ struct ParallelBondLaw {
   double friction_angle = 0.0;     ///< phi, rad
   double moment_factor = 1.0;      ///< beta
   bool same_body_only = true;
+  /// The linear contact of a bonded pair counts overlap from the installation on (PFC's
+  /// incremental linear mode): spheres that overlap when bonded (cluster templates) carry no
+  /// contact force for that overlap, before or after the bond breaks.
+  bool incremental_contact = false;
 
   [[nodiscard]] double normal_stiffness(double ri, double rj) const {
     return deformability ? emod / (ri + rj) : kn;
@@ -49,6 +53,10 @@ struct BondSection {
   // Derived: A = pi rbar^2, I = pi rbar^4 / 4, J = pi rbar^4 / 2 and the stiffness products.
   double kn_area = 0.0, ks_area = 0.0, ks_polar = 0.0, kn_inertia = 0.0;
   double inv_area = 0.0, r_over_inertia = 0.0, r_over_polar = 0.0;
+  // Incremental contact (ParallelBondLaw::incremental_contact): the overlap at installation and
+  // the pair's contact stiffness; the bond cancels contact_kn min(overlap, overlap0), broken or not.
+  double overlap0 = 0.0;    ///< m (0: absolute contact)
+  double contact_kn = 0.0;  ///< N/m
 
   [[nodiscard]] double area() const { return pi * radius * radius; }
   [[nodiscard]] double inertia() const { return 0.25 * pi * radius * radius * radius * radius; }

@@ -164,30 +164,80 @@ std::vector<SphereSeed> place_cluster(const ClusterTemplate& t, double size, con
   return out;
 }
 
-ShapeDescriptors describe(const ClusterTemplate& t) {
-  ShapeDescriptors d;
-  if (t.spheres.empty()) return d;
-  // Work about the mean centre: the surface quadrature is exact only up to its error times |x|.
-  Vec3 mean = Vec3::Zero();
-  for (const auto& b : t.spheres) mean += b.x;
-  mean /= static_cast<double>(t.spheres.size());
-  std::vector<SphereSeed> s = t.spheres;
-  for (auto& b : s) b.x -= mean;
+namespace {
+
+// Volume, surface, centroid and covariance of the union of spheres `s`, by the divergence theorem
+// over the exposed-surface quadrature.
+struct UnionMoments {
+  double volume = 0.0;
+  double area = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  Mat3 covariance = Mat3::Zero();
+};
+
+UnionMoments union_moments(const std::vector<SphereSeed>& s) {
   const auto surf = exposed_surface(s, 2400);
   // Divergence theorem: div(x) = 3, div(x x_i) = 4 x_i, div(x x_i x_j) = 5 x_i x_j.
-  double vol = 0.0, area = 0.0;
+  UnionMoments m;
   Vec3 first = Vec3::Zero();
   Mat3 second = Mat3::Zero();
   for (const auto& p : surf) {
     const double xn = p.x.dot(p.n) * p.w;
-    area += p.w;
-    vol += xn / 3.0;
+    m.area += p.w;
+    m.volume += xn / 3.0;
     first += p.x * (xn / 4.0);
     second += p.x * p.x.transpose() * (xn / 5.0);
   }
-  const Vec3 centroid = first / vol;
-  const Mat3 cov = second / vol - centroid * centroid.transpose();
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(cov);  // ascending eigenvalues
+  m.centroid = first / m.volume;
+  m.covariance = second / m.volume - m.centroid * m.centroid.transpose();
+  return m;
+}
+
+// The spheres about their mean centre: the surface quadrature is exact only up to its error
+// times |x|.
+std::vector<SphereSeed> centred(const ClusterTemplate& t, Vec3& mean) {
+  mean = Vec3::Zero();
+  for (const auto& b : t.spheres) mean += b.x;
+  mean /= static_cast<double>(t.spheres.size());
+  std::vector<SphereSeed> s = t.spheres;
+  for (auto& b : s) b.x -= mean;
+  return s;
+}
+
+}  // namespace
+
+PrincipalFrame principal_frame(const ClusterTemplate& t) {
+  PrincipalFrame f;
+  if (t.spheres.empty()) return f;
+  Vec3 mean;
+  const UnionMoments m = union_moments(centred(t, mean));
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(m.covariance);  // ascending eigenvalues
+  f.centroid = m.centroid + mean;
+  for (int k = 0; k < 2; ++k) {
+    Vec3 a = eig.eigenvectors().col(2 - k);
+    Eigen::Index big = 0;
+    a.cwiseAbs().maxCoeff(&big);
+    if (a[big] < 0.0) a = -a;  // a fixed sign, so the pose does not depend on the solver's choice
+    f.axes.col(k) = a;
+  }
+  f.axes.col(2) = f.axes.col(0).cross(f.axes.col(1));
+  return f;
+}
+
+Quat rest_orientation(const ClusterTemplate& t) {
+  // R maps axis k onto unit vector k: R = axes^T (orthonormal, right-handed).
+  return Quat(Mat3(principal_frame(t).axes.transpose())).normalized();
+}
+
+ShapeDescriptors describe(const ClusterTemplate& t) {
+  ShapeDescriptors d;
+  if (t.spheres.empty()) return d;
+  Vec3 mean;
+  const std::vector<SphereSeed> s = centred(t, mean);
+  const UnionMoments mom = union_moments(s);
+  const double vol = mom.volume, area = mom.area;
+  const Vec3 centroid = mom.centroid;
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(mom.covariance);  // ascending eigenvalues
   const Mat3 axes = eig.eigenvectors();
 
   Vec3 extent;

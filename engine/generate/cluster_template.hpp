@@ -35,6 +35,22 @@ SphereSeed enclosing_sphere(const std::vector<SphereSeed>& spheres);
 std::vector<SphereSeed> place_cluster(const ClusterTemplate& t, double size, const Vec3& centre,
                                       const Quat& orientation);
 
+/// Centroid and principal axes of the volume of the union of a template's spheres.
+struct PrincipalFrame {
+  Vec3 centroid = Vec3::Zero();  ///< template units
+  /// Columns: unit principal axes by decreasing variance (long, intermediate, short), a
+  /// right-handed frame; the first two point so that their largest component is positive.
+  Mat3 axes = Mat3::Identity();
+};
+
+/// The frame of the union's volume moments (same quadrature as describe()).
+PrincipalFrame principal_frame(const ClusterTemplate& t);
+
+/// Rotation that turns a template's principal axes (long, intermediate, short) onto x, y, z: the
+/// pose of a lump lying on its broadest side, gravity along -z (and the pose in which ISRM loads
+/// an irregular lump, across its smallest dimension, along z).
+Quat rest_orientation(const ClusterTemplate& t);
+
 /// Shape descriptors of the union of a template's spheres. All are scale and rotation invariant.
 struct ShapeDescriptors {
   double length = 0.0;  // L, I, S: extents of the union along its principal axes

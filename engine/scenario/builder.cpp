@@ -61,6 +61,7 @@ ParallelBondLaw make_bond_law(const spec::Bond& b, const std::string& key) {
   law.friction_angle = b.friction_angle;
   law.moment_factor = b.moment_factor;
   law.same_body_only = b.same_body_only;
+  law.incremental_contact = b.incremental_contact;
   return law;
 }
 
@@ -186,9 +187,11 @@ void build_system(const spec::Scenario& sc, System& sys) {
               } catch (const std::exception& e) {
                 fail(key + ".template", e.what());
               }
+              const Quat pose = s.orientation == spec::ClusterSource::Orientation::rest ? rest_orientation(t)
+                                                                                        : Quat::Identity();
               const Quat q = Eigen::AngleAxisd(s.rotation.z(), Vec3::UnitZ()) *
                              Eigen::AngleAxisd(s.rotation.y(), Vec3::UnitY()) *
-                             Eigen::AngleAxisd(s.rotation.x(), Vec3::UnitX());
+                             Eigen::AngleAxisd(s.rotation.x(), Vec3::UnitX()) * pose;
               const BodyId body = s.body >= 0 ? s.body : next_body++;
               for (const auto& seed : place_cluster(t, s.size, s.center, q))
                 add_sphere(seed.x, seed.radius, mat, body, src.state, key);
@@ -242,6 +245,7 @@ void build_system(const spec::Scenario& sc, System& sys) {
       }
     }();
     sys.walls.emplace_back(w.name, material_index(sys, w.material, key + ".material"), std::move(g), w.area);
+    sys.walls.back().set_enabled(w.enabled);
     if (const auto* plane = std::get_if<spec::PlaneGeometry>(&w.geometry)) {
       sys.walls.back().set_axis(plane->normal);
     } else if (w.motion.kind == spec::WallMotion::Kind::velocity && w.motion.velocity.norm() > 0.0) {

@@ -68,6 +68,10 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/
     Wall& w = wall_named(name, stage.name);
     w.set_drive(make_drive(motion, w.area(), system_.time));
   }
+  // PFC's wall delete / wall create: the contact search must see the new set of walls.
+  for (const auto& name : stage.disable_walls) wall_named(name, stage.name).set_enabled(false);
+  for (const auto& name : stage.enable_walls) wall_named(name, stage.name).set_enabled(true);
+  if (!stage.disable_walls.empty() || !stage.enable_walls.empty()) system_.request_rebuild();
   // New bonds or contacts change the stiffness: the step is checked again.
   if (stage.install_bonds || !scenario_.timestep.fixed) choose_timestep(&stage);
 }

@@ -53,6 +53,7 @@ struct Bond {
   double friction_angle = 0.0;     ///< phi, rad
   double moment_factor = 1.0;      ///< beta
   bool same_body_only = true;      ///< bond only spheres of the same body (cluster)
+  bool incremental_contact = false;  ///< contact overlap counted from installation (PFC lin_mode 1)
 };
 
 /// Fixity and initial motion applied to the spheres of a source.
@@ -117,12 +118,16 @@ struct LammpsDataSource {
 };
 
 /// One breakable cluster from a sphere-cluster template (scenarios/templates/*.csv), scaled so
-/// its enclosing sphere has diameter `size`, rotated by `rotation` (x, then y, then z, rad) and
-/// centred at `center`. Its spheres share one body ID (a new one unless `body` is given).
+/// its enclosing sphere has diameter `size`, turned to `orientation`, then rotated by `rotation`
+/// (x, then y, then z, rad) and centred (enclosing sphere) at `center`. Its spheres share one body ID (a new one unless `body` is given).
 struct ClusterSource {
+  /// Pose before `rotation`: the template's own frame, or its rest pose (principal axes long,
+  /// intermediate, short along x, y, z: lying on its broadest side under gravity along -z).
+  enum class Orientation { template_frame, rest };
   std::string template_file;
   double size = 0.0;  ///< m
   Vec3 center = Vec3::Zero();
+  Orientation orientation = Orientation::template_frame;
   Vec3 rotation = Vec3::Zero();
   BodyId body = -1;
 };
@@ -207,6 +212,7 @@ struct Wall {
   WallGeometry geometry;
   WallMotion motion;
   double area = 0.0;  ///< m^2, for the stress the time series reports (0: force only)
+  bool enabled = true;  ///< false: not in contact with anything until a stage enables it
 };
 
 /// Stop condition on the displacement of a wall from the start of the stage.
@@ -225,6 +231,8 @@ struct Stage {
   std::optional<WallTravel> travel;    ///< or until a wall has travelled this far
   std::int64_t max_steps = 0;          ///< hard limit for the open-ended criteria (0 = none)
   std::vector<std::pair<std::string, WallMotion>> wall_motion;  ///< set when the stage starts
+  std::vector<std::string> enable_walls;   ///< walls switched on when the stage starts
+  std::vector<std::string> disable_walls;  ///< walls switched off when the stage starts
   bool install_bonds = false;          ///< install parallel bonds when the stage starts
   bool zero_velocities = false;        ///< zero sphere velocities when the stage starts
   std::optional<double> local_damping;  ///< overrides the global value for this stage

@@ -201,6 +201,7 @@ void System::find_wall_candidates() {
   WallTouch touches[wall_slots];
   double values[3];
   for (std::uint32_t w = 0; w < walls.size(); ++w) {
+    if (!walls[w].enabled()) continue;  // no candidates, so no contacts and no force
     const WallGeometry& g = walls[w].geometry();
     const Vec3 lo = g.lo();
     const Vec3 hi = g.hi();
@@ -568,7 +569,9 @@ void System::sphere_contacts(double dt, const LawOf& law_of) {
 void System::compute_bonds(double dt) {
   Particles& p = particles;
   for (std::size_t k = 0; k < bonds.size(); ++k) {
-    if (bonds.broken[k]) continue;
+    const double overlap0 = bonds.section[k].overlap0;
+    if (bonds.broken[k] && overlap0 <= 0.0) continue;
+    if (bonds.ia[k] < 0 || bonds.ib[k] < 0) continue;  // a broken pair that drifted apart
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
     const auto j = static_cast<std::size_t>(bonds.ib[k]);
     if (i >= p.n_owned) continue;  // evaluated by the rank that owns the lower ID
@@ -576,6 +579,13 @@ void System::compute_bonds(double dt) {
     const double r = d.norm();
     const Vec3 nrm = d / r;
     const double gap = r - p.radius[i] - p.radius[j];
+    if (overlap0 > 0.0 && gap < 0.0) {
+      // Incremental contact: cancel the contact force of the overlap the pair had when bonded.
+      const Vec3 fc = (bonds.section[k].contact_kn * std::min(-gap, overlap0)) * nrm;
+      p.f[i] += fc;
+      p.f[j] -= fc;
+    }
+    if (bonds.broken[k]) continue;
     const Vec3 arm_i = (p.radius[i] + 0.5 * gap) * nrm;
     const Vec3 arm_j = arm_i - d;
     const Vec3 v_rel = (p.v[j] + p.w[j].cross(arm_j)) - (p.v[i] + p.w[i].cross(arm_i));

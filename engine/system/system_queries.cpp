@@ -47,10 +47,15 @@ std::int64_t System::install_bonds() {
       const ParticleId a = std::min(p.id[i], p.id[j]);
       const ParticleId b = std::max(p.id[i], p.id[j]);
       if (!existing.insert({a, b}).second) continue;
-      const BondSection s = BondSection::make(
+      BondSection s = BondSection::make(
           law->radius_multiplier * std::min(p.radius[i], p.radius[j]), law->normal_stiffness(p.radius[i], p.radius[j]),
           law->shear_stiffness(p.radius[i], p.radius[j]), law->tensile_strength, law->cohesion,
           std::tan(law->friction_angle), law->moment_factor);
+      const LinearContactLaw* contact = laws.contact(p.material[i], p.material[j]);
+      if (law->incremental_contact && gap < 0.0 && contact != nullptr) {
+        s.overlap0 = -gap;
+        s.contact_kn = contact->normal_stiffness(p.radius[i], p.radius[j]);
+      }
       bonds.add(a, b, s, p.body[i] == p.body[j] ? p.body[i] : -1);
       ++added;
     }

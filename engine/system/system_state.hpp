@@ -24,6 +24,7 @@ struct RestoredWall {
   Vec3 force = Vec3::Zero();
   double contact_stiffness = 0.0;
   WallDrive drive;
+  bool enabled = true;
 };
 
 /// The dynamic state of one rank at a snapshot step.

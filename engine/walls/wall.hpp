@@ -43,6 +43,10 @@ class Wall {
   [[nodiscard]] const Vec3& displacement() const { return displacement_; }
   [[nodiscard]] const WallDrive& drive() const { return drive_; }
   void set_drive(const WallDrive& d) { drive_ = d; }
+  /// A disabled wall is skipped by the contact search (PFC's `wall delete`, undone by enabling it
+  /// again); it still moves with its drive. Changing the flag needs a neighbour rebuild.
+  [[nodiscard]] bool enabled() const { return enabled_; }
+  void set_enabled(bool on) { enabled_ = on; }
 
   /// Force the spheres exert on the wall this step (after reduction), N.
   Vec3 force = Vec3::Zero();
@@ -79,6 +83,7 @@ class Wall {
   WallGeometry geometry_;
   double area_;
   WallDrive drive_;
+  bool enabled_ = true;
   Vec3 axis_ = Vec3::UnitZ();
   Vec3 velocity_ = Vec3::Zero();
   Vec3 displacement_ = Vec3::Zero();
