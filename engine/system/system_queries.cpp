@@ -61,6 +61,10 @@ std::int64_t System::install_bonds() {
     }
   }
   map_ids();
+  // Incremental contacts change the forces at the current positions: the next kick must use them.
+  std::int64_t relaxed = 0;
+  for (std::size_t k = 0; k < bonds.size(); ++k) relaxed += bonds.section[k].overlap0 > 0.0 ? 1 : 0;
+  if (initialized_ && reducer().sum(relaxed) > 0) compute_forces(0.0);
   return reducer().sum(added);
 }
 

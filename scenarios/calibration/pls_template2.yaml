@@ -1,0 +1,64 @@
+# Point-load strength (PLS) of a ballast lump, seed 002 ("PLS test"): a cluster of template 1
+# (round, 41 spheres) of 48 mm between two 60-degree cones. See
+# scenarios/calibration/README.md, section "pls_template*.yaml".
+name: pls_template2
+seed: 1
+domain: {lo: [-0.05, -0.05, -0.03], hi: [0.05, 0.05, 0.07]}
+# No gravity: the lump is held between the platens, not resting on them (its weight, 0.97 N, is
+# well below 0.1 % of the failure load), so it cannot topple off the disc while the upper cone seats.
+gravity: [0, 0, 0]
+timestep: {safety: 0.8}
+local_damping: 0.5             # Table 1 "damping ratio 0.5" as PFC local damping (as ucs_ballast.yaml)
+materials:
+  - {name: ballast, density: 2500}
+  - {name: platen, density: 0}
+contacts:
+  - {materials: [ballast, ballast], emod: 1.2e9, kratio: 1.0, friction: 0.28}
+  - {materials: [ballast, platen], emod: 1.2e9, kratio: 1.0, friction: 0.28}
+bonds:
+  # Table 1. The template spheres overlap (up to 0.8 of R1 + R2): the contact counts overlap from
+  # the bonding on (PFC's incremental linear mode), or the overlaps would burst the bonds at once.
+  - {materials: [ballast, ballast], gap: 2.0e-8, radius_multiplier: 1.0, emod: 1.2e8, kratio: 1.0,
+     tensile_strength: 1.7e7, cohesion: 1.65e7, friction_angle_deg: 55, incremental_contact: true}
+particles:
+  # Rest pose: shortest principal axis vertical (the lump lies on its broadest side, and ISRM loads
+  # an irregular lump across its smallest dimension), then tilted by 4.6 deg so that the loading
+  # axis (x = y = 0) runs through the centres of the sphere on top (r 3.8 mm) and the lowest one
+  # (r 3.8 mm), two spheres not bonded to each other, as an operator seats the tips on two crowns
+  # of the lump: both tip contacts push along the axis. Tip distance D0 = 44.67 mm. The lowest
+  # point is 10 um above the disc. (Pose search: scenarios/calibration/README.md.)
+  - {type: cluster, material: ballast, template: ../templates/template_2.csv, size: 0.048,
+     orientation: rest, rotation_deg: [-4.5518, -0.5063, 0.0201], center: [0.001249, 0.001286, 0.023929]}
+walls:
+  - {name: disc, material: platen, type: disc, center: [0, 0, 0], axis: [0, 0, 1], radius: 0.04}
+  # ISRM point-load platens: 60-degree cones (half-angle 30 deg), tips on the loading axis. The top
+  # tip starts 0.2 mm above the lump (its top is at z = 44.676 mm).
+  - {name: top, material: platen, type: cone, apex: [0, 0, 0.044876], axis: [0, 0, 1], radius: 0.011547,
+     height: 0.02}
+  # The cone that replaces the disc, tip where the disc was: off until the swap.
+  - {name: bottom, material: platen, type: cone, apex: [0, 0, 0], axis: [0, 0, -1], radius: 0.011547,
+     height: 0.02, enabled: false}
+stages:
+  - {name: bond, steps: 1, install_bonds: true}
+  # The upper cone comes down until it holds the lump with a small seating force.
+  - name: seat
+    duration: 0.02
+    wall_motion:
+      top: {type: servo, direction: [0, 0, -1], target_force: 2.0, max_speed: 0.02}
+  # PFC: wall delete (disc), wall create (cone); the upper cone keeps the seating force.
+  - name: swap
+    duration: 0.01
+    disable_walls: [disc]
+    enable_walls: [bottom]
+  - name: load
+    travel: {wall: top, distance: 0.004}
+    wall_motion:
+      top: {type: velocity, velocity: [0, 0, -4.8e-3]}   # 100 x 0.1 %/s of 48 mm (README: rate)
+measure:
+  test: point_load
+  stage: load
+  axis: [0, 0, 1]
+  force: [top, bottom]
+  gauge: [top, bottom]
+  diameter: 0.051
+output: {directory: out/pls_template2, timeseries_every: 200, progress_seconds: 10}
