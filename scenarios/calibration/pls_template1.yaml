@@ -4,8 +4,9 @@
 name: pls_template1
 seed: 1
 domain: {lo: [-0.05, -0.05, -0.03], hi: [0.05, 0.05, 0.07]}
-# No gravity: the lump is held between the platens, not resting on them (its weight, 0.35 N, is
-# 0.03 % of the failure load), so it cannot topple off the disc while the upper cone seats.
+# No gravity: the lump is held between the platens, not resting on them. Its weight (0.35 N,
+# the sum of its overlapping spheres) is 0.03 % of the failure load; without it the
+# lump cannot topple off the disc while the upper cone seats.
 gravity: [0, 0, 0]
 timestep: {safety: 0.8}
 local_damping: 0.5             # Table 1 "damping ratio 0.5" as PFC local damping (as ucs_ballast.yaml)

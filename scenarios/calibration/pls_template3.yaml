@@ -1,11 +1,12 @@
-# Point-load strength (PLS) of a ballast lump, seed 002 ("PLS test"): a cluster of template 1
+# Point-load strength (PLS) of a ballast lump, seed 002 ("PLS test"): a cluster of template 3
 # (flat, 41 spheres) of 47 mm between two 60-degree cones. See
 # scenarios/calibration/README.md, section "pls_template*.yaml".
 name: pls_template3
 seed: 1
 domain: {lo: [-0.05, -0.05, -0.03], hi: [0.05, 0.05, 0.07]}
-# No gravity: the lump is held between the platens, not resting on them (its weight, 0.52 N, is
-# well below 0.1 % of the failure load), so it cannot topple off the disc while the upper cone seats.
+# No gravity: the lump is held between the platens, not resting on them. Its weight (1.6 N,
+# the sum of its overlapping spheres) is below 0.1 % of the peak load; without it the
+# lump cannot topple off the disc while the upper cone seats.
 gravity: [0, 0, 0]
 timestep: {safety: 0.8}
 local_damping: 0.5             # Table 1 "damping ratio 0.5" as PFC local damping (as ucs_ballast.yaml)
