@@ -61,5 +61,5 @@ measure:
   axis: [0, 0, 1]
   force: [top, bottom]
   gauge: [top, bottom]
-  diameter: 0.051
+  diameter: 0.048            # Is = P / De^2, De = the cluster diameter (README: which reading)
 output: {directory: out/pls_template2, timeseries_every: 200, progress_seconds: 10}
