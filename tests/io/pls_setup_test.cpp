@@ -6,10 +6,12 @@
 #include "engine/scenario/runner.hpp"
 #include "io/input_error.hpp"
 #include "io/scenario_yaml.hpp"
+#include "io/snapshot.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <filesystem>
 #include <string>
 
 namespace ballast::io {
@@ -179,6 +181,61 @@ TEST(PlsSetup, IncrementalContactHoldsABondedOverlap) {
       EXPECT_GT(gap, -0.003 + 1e-4) << "the absolute contact pushed the pair apart";
     }
   }
+}
+
+
+// The point-load scenario restarted inside its loading stage, after the disc -> cone swap: the
+// snapshot keeps which walls are switched on and the bonds' install overlaps, so the continued
+// run ends bit-identically where the uninterrupted one ended.
+TEST(PlsSetup, RestartAfterTheSwapIsBitIdentical) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "ballast_pls_restart";
+  fs::remove_all(dir);
+  const std::string file = std::string(BALLAST_SOURCE_DIR) + "/scenarios/calibration/pls_template1.yaml";
+  // A short, fast load: the swap ends near step 25,900; the snapshot falls in the load stage.
+  const spec::Scenario sc = load_scenario(
+      file, {"stages.load.travel.distance=0.0002", "stages.load.wall_motion.top.velocity=[0,0,-0.05]",
+             "output.snapshot_every=27000", "output.progress_seconds=0"});
+  const auto positions = [](const System& sys) {
+    std::vector<std::array<double, 3>> out(sys.particles.n_owned);
+    for (std::size_t i = 0; i < sys.particles.n_owned; ++i) {
+      const auto id = static_cast<std::size_t>(sys.particles.id[i] - 1);
+      out[id] = {sys.particles.x[i].x(), sys.particles.x[i].y(), sys.particles.x[i].z()};
+    }
+    return out;
+  };
+  System whole;
+  build_system(sc, whole);
+  {
+    ScenarioRunner runner(sc, whole);
+    runner.prepare();
+    SnapshotWriter writer(sc, dir / "whole", false, true);
+    ObserverFanOut fan;
+    fan.add(writer);
+    runner.run(fan);
+  }
+  ASSERT_GT(whole.step, 27000);
+  System resumed;
+  build_system(sc, resumed);
+  RestoredState state;
+  ResumePoint at;
+  read_restart(snapshot_step_dir(dir / "whole", 27000), 0, 1, sc, state, at);
+  ASSERT_EQ(sc.stages[at.progress.index].name, "load");
+  ASSERT_EQ(state.walls.size(), 3u);
+  EXPECT_FALSE(state.walls[0].enabled);  // disc
+  EXPECT_TRUE(state.walls[2].enabled);   // bottom cone
+  std::size_t relaxed = 0;
+  for (const auto& s : state.bonds.section) relaxed += s.overlap0 > 0.0 ? 1 : 0;
+  EXPECT_EQ(relaxed, state.bonds.size());
+  resumed.restore(state);
+  {
+    ScenarioRunner runner(sc, resumed);
+    RunObserver quiet;
+    runner.resume(quiet, at);
+  }
+  EXPECT_EQ(resumed.step, whole.step);
+  EXPECT_TRUE(positions(resumed) == positions(whole)) << "positions differ in some bit";
+  fs::remove_all(dir);
 }
 
 }  // namespace
