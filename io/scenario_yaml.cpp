@@ -191,7 +191,8 @@ spec::Contact read_contact(const MapReader& m, const Names& names) {
 spec::Bond read_bond(const MapReader& m, const Names& names) {
   m.allow({"materials", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
            "tensile_strength", "cohesion", "friction_angle_deg", "moment_factor",
-           "same_body_only", "psc_rate", "psc_exponent", "psc_threshold"},
+           "same_body_only", "psc_rate", "psc_exponent", "psc_threshold", "damping_normal",
+           "damping_shear"},
           "a bond");
   spec::Bond b;
   std::tie(b.material_a, b.material_b) = read_material_pair(m, names);
@@ -214,6 +215,8 @@ spec::Bond read_bond(const MapReader& m, const Names& names) {
   b.psc_rate = m.number_or("psc_rate", Range::non_negative, "m/s", 0.0);
   b.psc_exponent = m.number_or("psc_exponent", Range::non_negative, "", 0.0);
   b.psc_threshold = m.number_or("psc_threshold", Range::fraction, "", 1.0);
+  b.damping_normal = m.number_or("damping_normal", Range::fraction_open, "", 0.0);
+  b.damping_shear = m.number_or("damping_shear", Range::fraction_open, "", 0.0);
   return b;
 }
 

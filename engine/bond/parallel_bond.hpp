@@ -30,6 +30,8 @@ struct ParallelBondLaw {
   double psc_rate = 0.0;       ///< stress corrosion beta1, m/s (0 = off; stress_corrosion.hpp)
   double psc_exponent = 0.0;   ///< stress corrosion beta2
   double psc_threshold = 1.0;  ///< stress corrosion threshold sigma_a / sigma_c
+  double damping_normal = 0.0;  ///< bond dashpot, fraction of critical (0 = off; bond_effects.cpp)
+  double damping_shear = 0.0;   ///< bond dashpot, fraction of critical
 
   [[nodiscard]] double normal_stiffness(double ri, double rj) const {
     return deformability ? emod / (ri + rj) : kn;

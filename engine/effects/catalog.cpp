@@ -85,15 +85,16 @@ std::vector<Effect> build_catalog() {
   out.push_back(Effect{
       "viscous_bond",
       "Rate-dependent parallel bond: normal and shear dashpots across the bond, as a fraction of critical "
-      "damping of the bonded pair (Kelvin-Voigt bond; cf. PFC's linear parallel bond with the linear model's "
-      "dashpots). Strength and dissipation then depend on the loading rate.",
+      "damping of the bonded pair, c = 2 beta sqrt(m* kbar A) (a Kelvin-Voigt bond; the dashpots of PFC's "
+      "linear contact model applied across the bond). Dissipation, and the forces transmitted at a given "
+      "strain, then depend on the loading rate; the bond's strength is checked on its elastic forces.",
       {},
-      {{"bonds.{bond}.damping_normal", 0.0, 1.0, 0.0, "", false, "fraction of critical damping"},
-       {"bonds.{bond}.damping_shear", 0.0, 1.0, 0.0, "", false, "fraction of critical damping"}},
+      {{"bonds.{bond}.damping_normal", 0.0, 0.9, 0.0, "", false, "fraction of critical damping"},
+       {"bonds.{bond}.damping_shear", 0.0, 0.9, 0.0, "", false, "fraction of critical damping"}},
       "Residual that correlates with loading rate or frequency: hysteresis loops wider than the model's, "
       "modulus and strength rising with rate.",
       {"correlates_with_loading_rate", "correlates_with_frequency", "hysteresis_too_narrow"},
-      false});
+      true});
 
   out.push_back(Effect{
       "nonlinear_bond",

@@ -108,6 +108,8 @@ ParallelBondLaw make_bond_law(const spec::Bond& b, const std::string& key) {
   law.psc_rate = b.psc_rate;
   law.psc_exponent = b.psc_exponent;
   law.psc_threshold = b.psc_threshold;
+  law.damping_normal = b.damping_normal;
+  law.damping_shear = b.damping_shear;
   return law;
 }
 

@@ -72,6 +72,8 @@ struct Bond {
   double psc_rate = 0.0;       ///< beta1, m/s
   double psc_exponent = 0.0;   ///< beta2
   double psc_threshold = 1.0;  ///< sigma_a / sigma_c
+  double damping_normal = 0.0;  ///< viscous bond: normal dashpot, fraction of critical
+  double damping_shear = 0.0;   ///< viscous bond: shear dashpot, fraction of critical
 };
 
 /// Fixity and initial motion applied to the spheres of a source.

@@ -600,6 +600,9 @@ void System::compute_bonds(double dt) {
   // Stress corrosion needs each bond's law; looked up only when some bond law has it on.
   const bool corrosion = dt > 0.0 && std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(),
                                                  [](const ParallelBondLaw& l) { return l.psc_rate > 0.0; });
+  const bool viscous = std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(), [](const ParallelBondLaw& l) {
+    return l.damping_normal > 0.0 || l.damping_shear > 0.0;
+  });
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (bonds.broken[k]) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
@@ -631,10 +634,11 @@ void System::compute_bonds(double dt) {
       continue;
     }
     if (corrosion) [[unlikely]] corrode_bond(k, res.sigma, dt);
-    p.f[j] += res.force;
-    p.f[i] -= res.force;
-    p.t[j] += arm_j.cross(res.force) + res.moment;
-    p.t[i] -= arm_i.cross(res.force) + res.moment;
+    const Vec3 force = viscous ? Vec3(res.force + bond_dashpot(k, nrm, v_rel, dt)) : res.force;
+    p.f[j] += force;
+    p.f[i] -= force;
+    p.t[j] += arm_j.cross(force) + res.moment;
+    p.t[i] -= arm_i.cross(force) + res.moment;
   }
 }
 

@@ -209,8 +209,10 @@ class System {
   /// them are evaluated by the same function.
   void effect_contacts(double dt);
   void compute_bonds(double dt);
-  /// Shrinks bond k by stress corrosion at stress sigma over dt (bond_corrosion.cpp).
+  /// Shrinks bond k by stress corrosion at stress sigma over dt (bond_effects.cpp).
   void corrode_bond(std::size_t k, double sigma, double dt);
+  /// Dashpot force on j of bond k (viscous bond, bond_effects.cpp); books its dissipation.
+  [[nodiscard]] Vec3 bond_dashpot(std::size_t k, const Vec3& n, const Vec3& v_rel, double dt);
   void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
   /// Sums the unbalanced force, applies local damping and the second half kick in one pass.

@@ -41,7 +41,10 @@ std::string fill(const std::string& key) {
 
 // Whether the effect of `key` is on in the built law (contact effects or bond corrosion).
 bool effect_on(const System& sys, const std::string& key) {
-  if (key.rfind("bonds.", 0) == 0) return sys.laws.bond_laws.at(0).psc_rate > 0.0;
+  if (key.rfind("bonds.", 0) == 0) {
+    const ParallelBondLaw& b = sys.laws.bond_laws.at(0);
+    return b.psc_rate > 0.0 || b.damping_normal > 0.0 || b.damping_shear > 0.0;
+  }
   return sys.laws.contact_laws.at(0).effects.any();
 }
 

@@ -1,0 +1,44 @@
+// Effects on installed parallel bonds: stress corrosion (engine/bond/stress_corrosion.hpp) and
+// bond dashpots (viscous bond). Called from compute_bonds() only when some bond law uses them.
+#include "engine/bond/stress_corrosion.hpp"
+#include "engine/system/system.hpp"
+
+#include <cmath>
+
+namespace ballast {
+
+void System::corrode_bond(std::size_t k, double sigma, double dt) {
+  const auto i = static_cast<std::size_t>(bonds.ia[k]);
+  const auto j = static_cast<std::size_t>(bonds.ib[k]);
+  const ParallelBondLaw* law = laws.bond(particles.material[i], particles.material[j]);
+  if (law == nullptr || !(law->psc_rate > 0.0)) return;
+  const StressCorrosionParams psc{law->psc_rate, law->psc_exponent, law->psc_threshold};
+  BondSection& s = bonds.section[k];
+  const double r = corroded_radius(psc, s, sigma, dt);
+  if (r == s.radius) return;
+  // A vanished section keeps a tiny radius: its stress then exceeds any strength and the next
+  // step breaks it through the ordinary strength check (and the break log).
+  const double radius = r > 0.0 ? r : 1e-6 * s.radius;
+  s = BondSection::make(radius, s.kn, s.ks, s.sigma_c, s.cohesion, s.tan_phi, s.beta);
+}
+
+Vec3 System::bond_dashpot(std::size_t k, const Vec3& n, const Vec3& v_rel, double dt) {
+  const auto i = static_cast<std::size_t>(bonds.ia[k]);
+  const auto j = static_cast<std::size_t>(bonds.ib[k]);
+  const ParallelBondLaw* law = laws.bond(particles.material[i], particles.material[j]);
+  if (law == nullptr) return Vec3::Zero();
+  // Kelvin-Voigt dashpots across the bond, c = 2 beta sqrt(m* k) with the bond's own stiffness
+  // k = kbar A (normal) or kbar_s A (shear), m* the contact effective mass of the pair. They act
+  // on the velocities only: the bond's stresses and strength checks use its elastic forces.
+  const BondSection& s = bonds.section[k];
+  const double m = effective_mass(contact_inv_mass_[i] + contact_inv_mass_[j], i, j);
+  const double vn = v_rel.dot(n);
+  const Vec3 vt = v_rel - vn * n;
+  const double cn = critical_part(law->damping_normal, m, s.kn_area);
+  const double cs = critical_part(law->damping_shear, m, s.ks_area);
+  const Vec3 f = -cn * vn * n - cs * vt;
+  energy.dashpot -= f.dot(v_rel) * dt;
+  return f;
+}
+
+}  // namespace ballast
