@@ -243,7 +243,8 @@ spec::Contact read_contact(const MapReader& m, const Names& names, PresetDamping
 spec::Bond read_bond(const MapReader& m, const Names& names) {
   m.allow({"materials", "preset", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
            "tensile_strength", "cohesion", "friction_angle_deg", "moment_factor",
-           "same_body_only", "psc_rate", "psc_exponent", "psc_threshold", "incremental_contact"},
+           "same_body_only", "psc_rate", "psc_exponent", "psc_threshold", "incremental_contact",
+           "damping_normal", "damping_shear"},
           "a bond");
   const spec::BondPreset* preset =
       read_preset(m, &spec::find_bond_preset, spec::bond_preset_names(), "bond");
@@ -277,6 +278,8 @@ spec::Bond read_bond(const MapReader& m, const Names& names) {
   b.psc_exponent = m.number_or("psc_exponent", Range::non_negative, "", 0.0);
   b.psc_threshold = m.number_or("psc_threshold", Range::fraction, "", 1.0);
   b.incremental_contact = m.boolean_or("incremental_contact", false);
+  b.damping_normal = m.number_or("damping_normal", Range::fraction_open, "", 0.0);
+  b.damping_shear = m.number_or("damping_shear", Range::fraction_open, "", 0.0);
   return b;
 }
 

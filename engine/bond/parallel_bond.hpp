@@ -34,6 +34,8 @@ struct ParallelBondLaw {
   /// incremental linear mode): spheres that overlap when bonded (cluster templates) carry no
   /// contact force for that overlap, before or after the bond breaks.
   bool incremental_contact = false;
+  double damping_normal = 0.0;  ///< bond dashpot, fraction of critical (0 = off; bond_effects.cpp)
+  double damping_shear = 0.0;   ///< bond dashpot, fraction of critical
 
   [[nodiscard]] double normal_stiffness(double ri, double rj) const {
     return deformability ? emod / (ri + rj) : kn;
