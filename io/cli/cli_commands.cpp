@@ -1,25 +1,16 @@
 #include "cli_commands.hpp"
 
-#include "io/cli/run_scenario.hpp"
-
-#include "decomposition/mpi_halo.hpp"
 #include "decomposition/mpi_reducer.hpp"
 #include "engine/scenario/builder.hpp"
 #include "engine/scenario/runner.hpp"
 #include "io/calibrate.hpp"
+#include "io/cli/run_scenario.hpp"
 #include "io/input_error.hpp"
-#include "io/measure_output.hpp"
-#include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
-#include "io/snapshot.hpp"
 #include "io/snapshot_merge.hpp"
-#include "engine/system/system_state.hpp"
 
-#include <algorithm>
 #include <csignal>
-#include <filesystem>
-#include <memory>
 #include <cstdio>
 #include <stdexcept>
 
