@@ -4,6 +4,9 @@
 #include "io/yaml_overrides.hpp"
 #include "io/yaml_reader.hpp"
 
+#include "engine/core/particles.hpp"
+#include "engine/system/sphere_group.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -28,6 +31,7 @@ struct Names {
   std::vector<std::string> materials;
   std::vector<std::string> walls;
   std::vector<double> wall_areas;
+  std::vector<std::string> groups;  ///< sphere groups defined by the stages read so far
 };
 
 std::string element_path(const std::string& path, std::size_t i) {
@@ -473,10 +477,93 @@ spec::Wall read_wall(const MapReader& m, Names& names) {
   return w;
 }
 
-spec::Stage read_stage(const MapReader& m, const Names& names, bool have_bonds,
+spec::TrimRegion read_trim(const MapReader& m) {
+  static const std::vector<std::string> kinds{"box", "cylinder", "mesh"};
+  const std::size_t kind = m.choice("type", kinds);
+  spec::TrimRegion r;
+  switch (kind) {
+    case 0:
+      m.allow({"type", "lo", "hi"}, "a box trim region");
+      r.kind = spec::TrimRegion::Kind::box;
+      r.lo = m.vec3("lo", "m");
+      r.hi = m.vec3("hi", "m");
+      check_box(m, r.lo, r.hi);
+      break;
+    case 1:
+      m.allow({"type", "base", "axis", "radius", "height"}, "a cylinder trim region");
+      r.kind = spec::TrimRegion::Kind::cylinder;
+      r.base = m.vec3("base", "m");
+      r.axis = m.direction("axis");
+      r.radius = m.number("radius", Range::positive, "m");
+      r.height = m.number("height", Range::positive, "m");
+      break;
+    default:
+      m.allow({"type", "file", "scale", "offset"}, "a mesh trim region");
+      r.kind = spec::TrimRegion::Kind::mesh;
+      r.file = m.ctx().resolve_path(m.string("file"));
+      r.scale = m.number_or("scale", Range::positive, "", 1.0);
+      r.offset = m.vec3_or("offset", "m", Vec3::Zero());
+  }
+  return r;
+}
+
+spec::GroupMotion read_group_motion(const MapReader& m) {
+  static const std::vector<std::string> kinds{"fixed", "velocity", "free"};
+  const std::size_t kind = m.choice("type", kinds);
+  spec::GroupMotion g;
+  if (kind == 2) {
+    m.allow({"type"}, "a free group motion");
+    g.kind = spec::GroupMotion::Kind::free;
+    return g;
+  }
+  m.allow(kind == 0 ? std::vector<std::string_view>{"type", "fixity"}
+                    : std::vector<std::string_view>{"type", "velocity", "fixity"},
+          kind == 0 ? "a fixed group motion" : "a velocity group motion");
+  g.kind = kind == 0 ? spec::GroupMotion::Kind::fixed : spec::GroupMotion::Kind::velocity;
+  if (kind == 1) g.velocity = m.vec3("velocity", "m/s");
+  g.fixity = m.fixity_or("fixity", ballast::fix_all);
+  if (g.fixity == 0) m.fail("fixity", "a fixed or velocity group motion must hold some component; use type: free");
+  return g;
+}
+
+void read_stage_groups(const MapReader& m, Names& names, spec::Stage& st) {
+  if (m.has("groups")) {
+    const std::string path = m.path("groups");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("groups"), path, 1);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const MapReader g(m.ctx(), list[i], element_path(path, i));
+      g.allow({"name", "lo", "hi"}, "a sphere group");
+      spec::GroupDefinition def;
+      def.name = g.string("name");
+      for (const auto& other : st.groups)
+        if (other.name == def.name) g.fail("name", "group '" + def.name + "' is defined twice in this stage");
+      def.lo = g.vec3("lo", "m");
+      def.hi = g.vec3("hi", "m");
+      check_box(g, def.lo, def.hi);
+      if (index_of(names.groups, def.name) == names.groups.size()) {
+        if (names.groups.size() >= SphereGroup::max_groups)
+          g.fail("name", "at most " + std::to_string(SphereGroup::max_groups) + " sphere groups");
+        names.groups.push_back(def.name);
+      }
+      st.groups.push_back(def);
+    }
+  }
+  st.rotation_fixed = m.boolean_or("rotation_fixed", false);
+  if (m.has("group_motion")) {
+    const MapReader motions(m.ctx(), m.at("group_motion"), m.path("group_motion"));
+    for (const auto& entry : motions.entries()) {
+      const std::string path = motions.path(entry.key);
+      read_reference(m.ctx(), entry.key_node, path, names.groups, "sphere group");
+      st.group_motion.emplace_back(entry.key, read_group_motion(MapReader(m.ctx(), entry.value, path)));
+    }
+  }
+}
+
+spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
                        std::vector<std::string>& stage_names) {
   m.allow({"name", "steps", "duration", "solve_ratio", "travel", "max_steps", "wall_motion",
-           "install_bonds", "zero_velocities", "local_damping", "gravity"},
+           "install_bonds", "zero_velocities", "local_damping", "gravity", "trim", "groups",
+           "rotation_fixed", "group_motion"},
           "a stage");
   spec::Stage st;
   st.name = m.string("name");
@@ -513,6 +600,8 @@ spec::Stage read_stage(const MapReader& m, const Names& names, bool have_bonds,
   st.zero_velocities = m.boolean_or("zero_velocities", false);
   st.local_damping = m.opt_number("local_damping", Range::fraction_open, "");
   if (m.has("gravity")) st.gravity = m.vec3("gravity", "m/s^2");
+  if (m.has("trim")) st.trim = read_trim(MapReader(m.ctx(), m.at("trim"), m.path("trim")));
+  read_stage_groups(m, names, st);
   return st;
 }
 

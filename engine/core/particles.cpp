@@ -7,7 +7,7 @@ namespace ballast {
 
 std::span<const FieldInfo> Particles::fields() {
   constexpr std::uint8_t all_static = use_ghost_build | use_migrate | use_restart;
-  static constexpr std::array<FieldInfo, 14> table{{
+  static constexpr std::array<FieldInfo, 15> table{{
       {"id", 1, all_static},
       {"position", 3, use_ghost | use_migrate | use_restart},
       {"velocity", 3, use_ghost | use_migrate | use_restart},
@@ -22,6 +22,7 @@ std::span<const FieldInfo> Particles::fields() {
       {"material", 1, all_static},
       {"body", 1, all_static},
       {"fixity", 1, all_static},
+      {"group", 1, all_static},
   }};
   return table;
 }
@@ -46,6 +47,7 @@ std::size_t Particles::add(ParticleId pid, const Vec3& pos, double r, double m, 
   material[k] = mat;
   body[k] = b;
   fixity[k] = fix_none;
+  group[k] = 0;
   return k;
 }
 
@@ -89,6 +91,7 @@ void Particles::permute_owned(std::span<const std::size_t> order, Particles& scr
   permute(material, scratch.material);
   permute(body, scratch.body);
   permute(fixity, scratch.fixity);
+  permute(group, scratch.group);
 }
 
 void Particles::reset_inertial_masses() {

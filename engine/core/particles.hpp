@@ -62,6 +62,7 @@ class Particles {
   std::vector<MaterialIndex> material;
   std::vector<BodyId> body;
   std::vector<std::uint8_t> fixity;  ///< FixityBits
+  std::vector<std::uint32_t> group;  ///< bit k set: member of sphere group k (System::groups)
 
   std::size_t n_owned = 0;  ///< spheres this rank integrates
   std::size_t n_ghost = 0;  ///< images of spheres owned elsewhere (or periodic images)
@@ -112,6 +113,7 @@ void Particles::for_each_field(Visitor&& visit) {
   visit(table[11], material);
   visit(table[12], body);
   visit(table[13], fixity);
+  visit(table[14], group);
 }
 
 /// Moment of inertia of a solid sphere, kg m^2.

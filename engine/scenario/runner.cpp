@@ -1,5 +1,6 @@
 #include "engine/scenario/runner.hpp"
 
+#include "engine/generate/specimen.hpp"
 #include "engine/scenario/builder.hpp"
 
 #include <algorithm>
@@ -13,6 +14,20 @@ std::string seconds_text(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g s", s);
   return buf;
+}
+
+SpecimenRegion make_region(const spec::TrimRegion& r) {
+  switch (r.kind) {
+    case spec::TrimRegion::Kind::box: return SpecimenRegion::box(r.lo, r.hi);
+    case spec::TrimRegion::Kind::cylinder: return SpecimenRegion::cylinder(r.base, r.axis, r.radius, r.height);
+    case spec::TrimRegion::Kind::mesh: return SpecimenRegion::stl(r.file, r.scale, r.offset);
+  }
+  return SpecimenRegion::box(r.lo, r.hi);
+}
+
+std::uint8_t motion_fixity(const spec::GroupMotion& m) {
+  if (m.kind == spec::GroupMotion::Kind::free) return 0;
+  return m.fixity != 0 ? m.fixity : static_cast<std::uint8_t>(fix_all);
 }
 
 }  // namespace
@@ -61,7 +76,9 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/
       }
     }
   }
+  if (stage.trim) trim_to_region(system_, make_region(*stage.trim));
   if (stage.install_bonds) system_.install_bonds();
+  apply_group_actions(stage, true);
   system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
   system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
   for (const auto& [name, motion] : stage.wall_motion) {
@@ -70,6 +87,23 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/
   }
   // New bonds or contacts change the stiffness: the step is checked again.
   if (stage.install_bonds || !scenario_.timestep.fixed) choose_timestep(&stage);
+}
+
+void ScenarioRunner::apply_group_actions(const spec::Stage& stage, bool select) {
+  for (const auto& g : stage.groups) {
+    if (select) {
+      system_.define_group(g.name, g.lo, g.hi);
+    } else {
+      system_.register_group(g.name);
+    }
+  }
+  if (stage.rotation_fixed) system_.fix_rotation_of_all();
+  for (const auto& [name, motion] : stage.group_motion) {
+    if (system_.find_group(name) == nullptr)
+      throw std::invalid_argument("stage '" + stage.name + "': no sphere group named '" + name + "'");
+    const Vec3 v = motion.kind == spec::GroupMotion::Kind::velocity ? motion.velocity : Vec3::Zero();
+    system_.set_group_motion(name, motion_fixity(motion), v);
+  }
 }
 
 void ScenarioRunner::run(RunObserver& observer, std::size_t first_stage) { run_from(observer, first_stage, nullptr); }
@@ -91,6 +125,9 @@ void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, co
     prog.stage = &stage;
     const Wall* travel_wall = stage.travel ? &wall_named(stage.travel->wall, stage.name) : nullptr;
     if (resumed) {
+      // Group membership and fixity came back with the spheres; names, bits and prescribed
+      // velocities are replayed from the stages so far (prescribed displacements restart at 0).
+      for (std::size_t k = 0; k <= s; ++k) apply_group_actions(scenario_.stages[k], false);
       system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
       system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
       prog.steps = at->progress.steps;

@@ -215,6 +215,33 @@ struct WallTravel {
   double distance = 0.0;  ///< m, magnitude of displacement
 };
 
+/// A sphere group selected when a stage starts: the spheres whose centre lies in [lo, hi].
+struct GroupDefinition {
+  std::string name;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+};
+
+/// Prescribed motion of a sphere group (PFC `ball fix` with `ball attribute velocity`).
+struct GroupMotion {
+  enum class Kind { fixed, velocity, free };
+  Kind kind = Kind::fixed;
+  Vec3 velocity = Vec3::Zero();  ///< m/s, for Kind::velocity
+  std::uint8_t fixity = 0;       ///< FixityBits held; fixed and velocity default to all six
+};
+
+/// A closed region for trimming a generated packing: a box, a cylinder or a closed STL mesh.
+struct TrimRegion {
+  enum class Kind { box, cylinder, mesh };
+  Kind kind = Kind::box;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< box
+  Vec3 base = Vec3::Zero();                   ///< cylinder: centre of the base disc
+  Vec3 axis = Vec3::UnitZ();                  ///< cylinder axis (unit)
+  double radius = 0.0, height = 0.0;          ///< cylinder, m
+  std::string file;                           ///< mesh: STL file
+  double scale = 1.0;                         ///< mesh: multiplies the file's coordinates
+  Vec3 offset = Vec3::Zero();                 ///< mesh: added after scaling
+};
+
 /// One stage of a scenario: a number of steps, a settling criterion or a wall travel, with wall
 /// motions and actions applied when it starts.
 struct Stage {
@@ -229,6 +256,11 @@ struct Stage {
   bool zero_velocities = false;        ///< zero sphere velocities when the stage starts
   std::optional<double> local_damping;  ///< overrides the global value for this stage
   std::optional<Vec3> gravity;          ///< overrides gravity for this stage
+  /// Start actions, in this order: trim, define groups, fix rotation, group motions.
+  std::optional<TrimRegion> trim;       ///< delete spheres whose centre lies outside (before bonds)
+  std::vector<GroupDefinition> groups;  ///< (re)select these groups
+  bool rotation_fixed = false;          ///< hold the rotation of every sphere from now on
+  std::vector<std::pair<std::string, GroupMotion>> group_motion;  ///< set when the stage starts
 };
 
 /// Time-step control: the step comes from the model unless fixed.

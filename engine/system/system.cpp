@@ -101,6 +101,7 @@ void System::initialize() {
   // No time has passed: the history (shear springs, bond forces) describes the current
   // positions, so it must not be incremented by v dt here (that would count one step twice).
   compute_forces(0.0);
+  if (!groups_.empty()) measure_groups();
   initialized_ = true;
 }
 
@@ -256,6 +257,10 @@ void System::advance() {
   }
 
   compute_forces(settings.dt);
+  if (!groups_.empty()) {
+    advance_groups();
+    measure_groups();
+  }
 
   t0 = PhaseTimers::Clock::now();
   damp_and_second_half_kick();

@@ -11,6 +11,7 @@
 #include "engine/neighbor/neighbor_list.hpp"
 #include "engine/system/contact_batch.hpp"
 #include "engine/system/serial_halo.hpp"
+#include "engine/system/sphere_group.hpp"
 #include "engine/system/timers.hpp"
 #include "engine/walls/wall.hpp"
 
@@ -129,6 +130,28 @@ class System {
   /// critical step is at least dt / safety, from the stiffness of its current contacts and bonds.
   void scale_inertia_for_step(double dt, double safety);
 
+  /// Sphere groups (sphere_groups.cpp), in the order they were defined.
+  [[nodiscard]] const std::vector<SphereGroup>& groups() const { return groups_; }
+  /// The group named `name`, or nullptr.
+  [[nodiscard]] const SphereGroup* find_group(const std::string& name) const;
+  /// Defines group `name` as the owned spheres whose centre lies in the box [lo, hi] now (PFC
+  /// `ball group ... range`); returns its member count over all ranks. Redefining a name
+  /// reselects its members and keeps its bit. Throws std::invalid_argument beyond max_groups.
+  std::int64_t define_group(const std::string& name, const Vec3& lo, const Vec3& hi);
+  /// Registers a group whose members already carry its bit (a restart); no selection.
+  void register_group(const std::string& name);
+  /// Prescribes the motion of a group's members (PFC `ball fix` + `ball attribute velocity`):
+  /// the components in `fixity` are no longer integrated; fixed translation components move at
+  /// `velocity`, fixed rotation components are held at rest. The group's previous fixity is
+  /// released first; `fixity` 0 frees the group. Throws std::invalid_argument for an unknown name.
+  void set_group_motion(const std::string& name, std::uint8_t fixity, const Vec3& velocity);
+  /// Holds the rotation of every sphere fixed (the seed's geocell specimens).
+  void fix_rotation_of_all();
+  /// Deletes the owned spheres for which `outside(x)` is true (trimming a generated packing to
+  /// its surface) and rebuilds; returns how many went, over all ranks. Only before bonds exist.
+  template <class Predicate>
+  std::int64_t remove_spheres(const Predicate& outside);
+
   /// Forces a neighbour rebuild at the next step (after adding or removing spheres).
   void request_rebuild() { rebuild_requested_ = true; }
   [[nodiscard]] std::int64_t rebuild_count() const { return rebuilds_; }
@@ -243,6 +266,23 @@ class System {
   double unbalanced_sum_ = 0.0;      ///< sum of |net force| over free owned spheres, last step
   std::int64_t unbalanced_count_ = 0;
   void sphere_stiffness(std::vector<double>& k_tran, std::vector<double>& k_rot) const;
+  /// Sums the force on every group from the current forces (before damping), over ranks.
+  void measure_groups();
+  /// Advances the prescribed displacement of the groups by one step.
+  void advance_groups();
+  /// Compacts the owned spheres to those with keep[i] != 0 and rebuilds (sphere_groups.cpp).
+  std::int64_t remove_marked(const std::vector<std::uint8_t>& keep);
+
+  std::vector<SphereGroup> groups_;
+  std::vector<double> group_reduce_;
+  bool rotation_fixed_all_ = false;
 };
+
+template <class Predicate>
+std::int64_t System::remove_spheres(const Predicate& outside) {
+  std::vector<std::uint8_t> keep(particles.n_owned, 1);
+  for (std::size_t i = 0; i < particles.n_owned; ++i) keep[i] = outside(particles.x[i]) ? 0 : 1;
+  return remove_marked(keep);
+}
 
 }  // namespace ballast
