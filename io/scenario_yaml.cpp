@@ -747,15 +747,23 @@ void read_measure(const MapReader& top, const Names& names, const std::vector<st
   auto read_members = [&](std::string_view key, std::size_t min_size) {
     const std::string path = m.path(key);
     const YAML::Node& list = yaml::require_list(m.ctx(), m.at(key), path, min_size);
+    // Members are walls or sphere groups (defined by a stage's `groups`).
+    std::vector<std::string> known = names.walls;
+    known.insert(known.end(), names.groups.begin(), names.groups.end());
     std::vector<std::string> members;
-    for (std::size_t i = 0; i < list.size(); ++i)
-      members.push_back(read_reference(m.ctx(), list[i], element_path(path, i), names.walls, "wall"));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string name = read_reference(m.ctx(), list[i], element_path(path, i), known, "wall or sphere group");
+      if (index_of(names.walls, name) != names.walls.size() && index_of(names.groups, name) != names.groups.size())
+        m.ctx().fail(list[i], element_path(path, i),
+                     "'" + name + "' names both a wall and a sphere group; rename one of them");
+      members.push_back(name);
+    }
     return members;
   };
   out.force = read_members("force", 1);
   const std::vector<std::string> gauge = read_members("gauge", 2);
-  if (gauge.size() != 2) m.fail("gauge", "expected exactly two walls whose separation is the gauge");
-  if (gauge[0] == gauge[1]) m.fail("gauge", "expected two different walls");
+  if (gauge.size() != 2) m.fail("gauge", "expected exactly two walls or sphere groups whose separation is the gauge");
+  if (gauge[0] == gauge[1]) m.fail("gauge", "expected two different walls or sphere groups");
   out.gauge = {gauge[0], gauge[1]};
   if (m.has("length")) {
     const YAML::Node& node = m.at("length");

@@ -117,10 +117,27 @@ SpecimenProbe::SpecimenProbe(const spec::Scenario& scenario, const System& syste
   if (std::none_of(scenario.stages.begin(), scenario.stages.end(),
                    [&](const spec::Stage& s) { return s.name == m.stage; }))
     throw std::invalid_argument("measure: no stage named '" + m.stage + "'");
-  for (const auto& name : m.force) force_walls_.push_back(wall_index(system, name));
+  // A member is a wall, or else a sphere group that one of the stages defines.
+  auto member = [&](const std::string& name) {
+    Member out;
+    out.name = name;
+    for (std::size_t k = 0; k < system.walls.size(); ++k)
+      if (system.walls[k].name() == name) {
+        out.index = k;
+        return out;
+      }
+    for (const auto& st : scenario.stages)
+      for (const auto& g : st.groups)
+        if (g.name == name) {
+          out.group = true;
+          return out;
+        }
+    throw std::invalid_argument("measure: no wall or sphere group named '" + name + "'");
+  };
+  for (const auto& name : m.force) force_.push_back(member(name));
   for (std::size_t g = 0; g < 2; ++g) {
-    gauge_[g].wall = wall_index(system, m.gauge[g]);
-    if (m.length) continue;  // extents only serve the automatic gauge length
+    gauge_[g] = member(m.gauge[g]);
+    if (m.length || gauge_[g].group) continue;  // wall extents only serve the automatic gauge length
     const auto it = std::find_if(scenario.walls.begin(), scenario.walls.end(),
                                  [&](const spec::Wall& w) { return w.name == m.gauge[g]; });
     std::tie(gauge_[g].lo, gauge_[g].hi) = extent_along(it->geometry, m.axis, m.gauge[g]);
@@ -130,10 +147,53 @@ SpecimenProbe::SpecimenProbe(const spec::Scenario& scenario, const System& syste
   curve_.reserve(1 << 18);
 }
 
+void SpecimenProbe::resolve_groups(const System& system) {
+  auto resolve = [&](Member& mem) {
+    if (!mem.group) return;
+    const auto& groups = system.groups();
+    const auto it = std::find_if(groups.begin(), groups.end(), [&](const SphereGroup& g) { return g.name == mem.name; });
+    if (it == groups.end())
+      throw std::invalid_argument("measure: sphere group '" + mem.name + "' is not defined when stage '" +
+                                  measure_.stage + "' starts");
+    mem.index = static_cast<std::size_t>(it - groups.begin());
+  };
+  for (auto& mem : force_) resolve(mem);
+  for (auto& mem : gauge_) {
+    resolve(mem);
+    if (!mem.group) continue;
+    // The extent of the group's sphere centres along the axis now (collective).
+    const Vec3& axis = measure_.axis;
+    const Particles& p = system.particles;
+    const std::uint32_t mask = system.groups()[mem.index].mask();
+    double lo = std::numeric_limits<double>::infinity(), neg_hi = lo;
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      if ((p.group[i] & mask) == 0) continue;
+      lo = std::min(lo, p.x[i].dot(axis));
+      neg_hi = std::min(neg_hi, -p.x[i].dot(axis));
+    }
+    double ext[2] = {lo, neg_hi};
+    system.reducer().min(ext);
+    if (!std::isfinite(ext[0]))
+      throw std::invalid_argument("measure: sphere group '" + mem.name + "' has no spheres");
+    mem.lo = ext[0];
+    mem.hi = -ext[1];
+    mem.at = member_displacement(system, mem);
+  }
+}
+
+double SpecimenProbe::member_displacement(const System& system, const Member& m) const {
+  const Vec3 d = m.group ? system.groups()[m.index].displacement : system.walls[m.index].displacement();
+  return d.dot(measure_.axis) - m.at;
+}
+
+double SpecimenProbe::member_force(const System& system, const Member& m) const {
+  const Vec3& f = m.group ? system.groups()[m.index].force : system.walls[m.index].force;
+  return std::abs(f.dot(measure_.axis));
+}
+
 double SpecimenProbe::separation(const System& system) const {
-  const Vec3& axis = measure_.axis;
-  const double da = system.walls[gauge_[0].wall].displacement().dot(axis);
-  const double db = system.walls[gauge_[1].wall].displacement().dot(axis);
+  const double da = member_displacement(system, gauge_[0]);
+  const double db = member_displacement(system, gauge_[1]);
   const double a_lo = gauge_[0].lo + da, a_hi = gauge_[0].hi + da;
   const double b_lo = gauge_[1].lo + db, b_hi = gauge_[1].hi + db;
   // The gap between the two extents, whichever side each one is on.
@@ -143,6 +203,7 @@ double SpecimenProbe::separation(const System& system) const {
 void SpecimenProbe::stage_started(const System& system, const StageProgress& progress) {
   recording_ = progress.stage->name == measure_.stage;
   if (!recording_) return;
+  resolve_groups(system);
   curve_.clear();
   finished_ = false;
   start_separation_ = separation(system);
@@ -161,8 +222,8 @@ void SpecimenProbe::step_done(const System& system, const StageProgress&) {
   p.displacement = measure_.test == spec::Measure::Test::tension ? change : -change;
   p.strain = p.displacement / length_;
   double f = 0.0;
-  for (const std::size_t w : force_walls_) f += std::abs(system.walls[w].force.dot(measure_.axis));
-  p.force = force_walls_.empty() ? 0.0 : f / static_cast<double>(force_walls_.size());
+  for (const Member& m : force_) f += member_force(system, m);
+  p.force = force_.empty() ? 0.0 : f / static_cast<double>(force_.size());
   p.stress = measure_.area > 0.0 ? p.force / measure_.area : 0.0;
   // This rank's break events; summed over ranks when the stage ends (each bond breaks on one rank).
   p.bonds_broken = static_cast<std::int64_t>(system.bonds.breaks.size());

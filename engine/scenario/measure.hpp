@@ -51,7 +51,9 @@ SpecimenResult analyse_curve(const spec::Measure& measure, const std::vector<Cur
 /// observe the run (the bond-break counts are summed over ranks when the stage ends).
 class SpecimenProbe final : public RunObserver {
  public:
-  /// Checks that the stage and the walls exist; throws std::invalid_argument naming them.
+  /// Checks that the stage exists and that every member is a wall or a sphere group some stage
+  /// defines; throws std::invalid_argument naming them. A group member's force is the group's
+  /// reaction (SphereGroup::force) and its displacement the prescribed one.
   SpecimenProbe(const spec::Scenario& scenario, const System& system);
 
   void stage_started(const System& system, const StageProgress& progress) override;
@@ -69,13 +71,22 @@ class SpecimenProbe final : public RunObserver {
   [[nodiscard]] double separation(const System& system) const;
   void finish(const System& system);
 
-  /// Extent of a member along the axis as placed by the scenario, and its wall index.
+  /// A wall or a sphere group; its extent along the axis (a wall's as placed by the scenario, a
+  /// group's sphere centres at the stage start) and the member displacement that extent is at.
   struct Member {
-    std::size_t wall = 0;
+    std::string name;
+    bool group = false;
+    std::size_t index = 0;  ///< into System::walls or System::groups()
     double lo = 0.0, hi = 0.0;
+    double at = 0.0;        ///< displacement along the axis when lo, hi were taken, m
   };
+  /// Finds group members in the system (they exist once a stage has defined them).
+  void resolve_groups(const System& system);
+  [[nodiscard]] double member_displacement(const System& system, const Member& m) const;
+  [[nodiscard]] double member_force(const System& system, const Member& m) const;
+
   const spec::Measure& measure_;
-  std::vector<std::size_t> force_walls_;
+  std::vector<Member> force_;
   std::array<Member, 2> gauge_{};
   bool recording_ = false, finished_ = false;
   double start_separation_ = 0.0, length_ = 0.0;

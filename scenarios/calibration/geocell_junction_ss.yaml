@@ -83,4 +83,15 @@ stages:
       load: {type: velocity, velocity: [0, 0, 0.05]}
     wall_motion:
       top: {type: velocity, velocity: [0, 0, 0.1]}   # stays ahead of the loading layer
+# The curve: force on the loading group (its reaction, along z) over the 25 x 10.5 mm cross-section;
+# strain = prescribed travel of the loading group over the 4 mm junction between the grip layers.
+measure:
+  test: tension
+  stage: pull
+  axis: [0, 0, 1]
+  force: [load]
+  gauge: [grip, load]
+  length: 0.004
+  area: 2.625e-4
+  modulus_range: [0.1, 0.5]
 output: {directory: out/geocell_junction_ss, timeseries_every: 500, progress_seconds: 10}

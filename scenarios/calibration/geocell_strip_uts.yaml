@@ -78,4 +78,15 @@ stages:
       load: {type: velocity, velocity: [0, 0, 0.05]}
     wall_motion:
       top: {type: velocity, velocity: [0, 0, 0.1]}   # stays ahead of the loading layer
+# The curve: force on the loading group (its reaction, along z) over the 13 x 2 mm cross-section;
+# strain = prescribed travel of the loading group over the 107 mm gauge length of the seed.
+measure:
+  test: tension
+  stage: pull
+  axis: [0, 0, 1]
+  force: [load]
+  gauge: [grip, load]
+  length: 0.107
+  area: 2.6e-5
+  modulus_range: [0.1, 0.5]
 output: {directory: out/geocell_strip_uts, timeseries_every: 500, progress_seconds: 10}

@@ -73,7 +73,8 @@ TEST(SphereGroup, MovesExactlyAtItsVelocity) {
     if (sys.particles.id[i] == 0) grip = i;
   }
   const Vec3 expect = steps * sys.settings.dt * v;
-  EXPECT_NEAR((sys.particles.x[load] - x0 - expect).norm(), 0.0, 1e-12 * expect.norm() + 1e-18);
+  // Exact up to the rounding of x += v dt over the steps (a few ulps of |x| per step).
+  EXPECT_NEAR((sys.particles.x[load] - x0 - expect).norm(), 0.0, steps * 4e-16 * x0.norm());
   EXPECT_NEAR((sys.find_group("load")->displacement - expect).norm(), 0.0, 1e-12 * expect.norm());
   EXPECT_EQ(sys.particles.x[grip], Vec3::Zero());
   EXPECT_EQ(sys.find_group("grip")->displacement, Vec3::Zero());
