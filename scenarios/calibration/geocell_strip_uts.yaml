@@ -71,9 +71,9 @@ stages:
       east: {type: fixed}
       bottom: {type: fixed}
       top: {type: fixed}
-  # Loading spheres at 50 mm/s (seed), 0.47 /s on the 107 mm gauge; to 40 % strain.
+  # Loading spheres at 50 mm/s (seed), 0.47 /s on the 107 mm gauge; to 23 % strain.
   - name: pull
-    duration: 0.856
+    duration: 0.5
     group_motion:
       load: {type: velocity, velocity: [0, 0, 0.05]}
     wall_motion:

@@ -54,6 +54,7 @@ struct History {
   std::vector<double> load_force, grip_force;
   double displacement = 0.0;
   std::int64_t load_count = 0, broken = 0;
+  std::size_t owned = 0;  ///< spheres this rank owns at the end
 };
 
 History run(MPI_Comm comm) {
@@ -82,6 +83,7 @@ History run(MPI_Comm comm) {
   }
   h.displacement = sys.find_group("load")->displacement.x();
   h.broken = sys.stats().bonds_broken;
+  h.owned = sys.particles.n_owned;
   return h;
 }
 
@@ -96,6 +98,8 @@ TEST(GroupForce, SameOnAnyRankCount) {
   for (double f : ref.load_force) peak = std::max(peak, std::abs(f));
   ASSERT_ALL_RANKS(peak > 0.0);
   ASSERT_ALL_RANKS(ref.broken == 0 && par.broken == 0);
+  // The decomposition did split the strip: every rank owns a part of it.
+  EXPECT_ALL_RANKS(par.owned > 0 && (testing::world_size() == 1 || par.owned < ref.owned));
   for (std::size_t k = 0; k < ref.load_force.size(); ++k) {
     const double d = std::abs(par.load_force[k] - ref.load_force[k]);
     if (d > worst) {
