@@ -79,7 +79,8 @@ SpecimenResult run(double factor, AffineBound& bound) {
   const std::vector<std::string> overrides{
       "particles.0.hi=[0.013, 0.002, 0.030]", "walls.top.point=[0, 0, 0.030]",
       "stages.bond.trim.hi=[0.013, 0.002, 0.030]", "stages.bond.groups.load.lo=[-1, -1, 0.028]",
-      "stages.pull.duration=0.11",  // 7.5 mm at 50 mm/s: 25 % of the 30 mm strip
+      // 50 mm/s for 5.5 mm (18 % of the 30 mm strip), 8 mm (27 %) with doubled strengths.
+      "stages.pull.duration=" + std::to_string(factor > 1.0 ? 0.16 : 0.11),
       "measure.length=0.030", "output.progress_seconds=0",
       "bonds.0.tensile_strength=" + std::to_string(8.7e6 * factor),
       "bonds.0.cohesion=" + std::to_string(3.98e7 * factor)};
@@ -127,6 +128,7 @@ TEST(GeocellStrip, ElasticSlopeUnderTheAffineBoundAndPeakScalesWithStrength) {
   const double gain = strong.peak_stress / base.peak_stress;
   std::printf("[strip] doubled sigma_c and c: peak %.4g MPa at %.2f %% (x %.3f)\n", strong.peak_stress / 1e6,
               strong.strain_at_peak * 100, gain);
+  EXPECT_LT(strong.strain_at_peak, 0.25);  // a peak inside the record, not its end
   EXPECT_GT(gain, 1.4);
   EXPECT_LT(gain, 2.1);
   // Same elastic branch: the strengths do not enter the stiffness.
