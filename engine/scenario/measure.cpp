@@ -17,12 +17,6 @@ const char* test_name(spec::Measure::Test t) {
   return "?";
 }
 
-std::size_t wall_index(const System& system, const std::string& name) {
-  for (std::size_t k = 0; k < system.walls.size(); ++k)
-    if (system.walls[k].name() == name) return k;
-  throw std::invalid_argument("measure: no wall named '" + name + "'");
-}
-
 // Extent [lo, hi] of a wall's loading part along `axis`, as the scenario places it: a cone loads
 // with its apex, a plane and a disc with their point and centre, a box or polygon with all of it.
 std::pair<double, double> extent_along(const spec::WallGeometry& g, const Vec3& axis, const std::string& name) {

@@ -97,12 +97,12 @@ void ScenarioRunner::apply_group_actions(const spec::Stage& stage, bool select) 
       system_.register_group(g.name);
     }
   }
-  if (stage.rotation_fixed) system_.fix_rotation_of_all();
+  if (stage.rotation_fixed) system_.fix_rotation_of_all(select);
   for (const auto& [name, motion] : stage.group_motion) {
     if (system_.find_group(name) == nullptr)
       throw std::invalid_argument("stage '" + stage.name + "': no sphere group named '" + name + "'");
     const Vec3 v = motion.kind == spec::GroupMotion::Kind::velocity ? motion.velocity : Vec3::Zero();
-    system_.set_group_motion(name, motion_fixity(motion), v);
+    system_.set_group_motion(name, motion_fixity(motion), v, select);
   }
 }
 

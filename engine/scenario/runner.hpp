@@ -74,7 +74,8 @@ class ScenarioRunner {
  private:
   void choose_timestep(const spec::Stage* stage);
   void start_stage(const spec::Stage& stage, std::size_t index);
-  /// Defines (or, on resume, registers) the stage's groups, fixes rotation, sets group motions.
+  /// Defines the stage's groups, fixes rotation, sets group motions; with `select` false (resume)
+  /// only the records are replayed, the spheres keep their restored state.
   void apply_group_actions(const spec::Stage& stage, bool select);
   void run_from(RunObserver& observer, std::size_t first_stage, const ResumePoint* at);
   [[nodiscard]] Wall& wall_named(const std::string& name, const std::string& stage_name);

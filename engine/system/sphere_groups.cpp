@@ -49,10 +49,15 @@ void System::register_group(const std::string& name) {
   group_reduce_.reserve(3 * SphereGroup::max_groups);
 }
 
-void System::set_group_motion(const std::string& name, std::uint8_t fixity, const Vec3& velocity) {
+void System::set_group_motion(const std::string& name, std::uint8_t fixity, const Vec3& velocity, bool apply) {
   const SphereGroup* found = find_group(name);
   if (found == nullptr) throw std::invalid_argument("System: no sphere group named '" + name + "'");
   SphereGroup& g = *const_cast<SphereGroup*>(found);
+  if (!apply) {
+    g.fixity = fixity;
+    g.velocity = velocity;
+    return;
+  }
   Particles& p = particles;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     if ((p.group[i] & g.mask()) == 0) continue;
@@ -71,13 +76,14 @@ void System::set_group_motion(const std::string& name, std::uint8_t fixity, cons
   request_rebuild();
 }
 
-void System::fix_rotation_of_all() {
+void System::fix_rotation_of_all(bool apply) {
+  rotation_fixed_all_ = true;
+  if (!apply) return;
   Particles& p = particles;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     p.fixity[i] = static_cast<std::uint8_t>(p.fixity[i] | fix_rotation);
     p.w[i].setZero();
   }
-  rotation_fixed_all_ = true;
   request_rebuild();
 }
 

@@ -144,9 +144,11 @@ class System {
   /// the components in `fixity` are no longer integrated; fixed translation components move at
   /// `velocity`, fixed rotation components are held at rest. The group's previous fixity is
   /// released first; `fixity` 0 frees the group. Throws std::invalid_argument for an unknown name.
-  void set_group_motion(const std::string& name, std::uint8_t fixity, const Vec3& velocity);
-  /// Holds the rotation of every sphere fixed (the seed's geocell specimens).
-  void fix_rotation_of_all();
+  /// With `apply` false only the group's record changes (a restart, whose spheres already carry
+  /// their fixity and velocity), so the neighbour list stays as restored.
+  void set_group_motion(const std::string& name, std::uint8_t fixity, const Vec3& velocity, bool apply = true);
+  /// Holds the rotation of every sphere fixed (the seed's geocell specimens); `apply` as above.
+  void fix_rotation_of_all(bool apply = true);
   /// Deletes the owned spheres for which `outside(x)` is true (trimming a generated packing to
   /// its surface) and rebuilds; returns how many went, over all ranks. Only before bonds exist.
   template <class Predicate>

@@ -1,5 +1,5 @@
 // The geocell cell-wall UTS scenario (scenarios/calibration/geocell_strip_uts.yaml) on a short
-// strip (30 mm instead of 108 mm, ~130 spheres): physics that holds whatever the calibration.
+// strip (20 mm instead of 108 mm, ~90 spheres): physics that holds whatever the calibration.
 //  - Elastic slope against the affine (Voigt) bound of the bond network as generated: with
 //    rotation held and kn = ks (kratio 1), every spring (bond and touching contact) is isotropic,
 //    so the strain energy of the piecewise-linear field u_z = D clamp((z - z_grip) / H, 0, 1)
@@ -11,7 +11,7 @@
 //    the strain, so doubling sigma_c and c would double the peak exactly but for what does not
 //    scale: the pre-tension the bonds take when the mould is removed (the locked-in generation
 //    overlaps push the strip apart) and the soft contacts that lose their overlap. The peak must
-//    rise clearly (x 1.4 to 2.1; measured x 1.65) on an unchanged elastic branch.
+//    rise clearly (x 1.4 to 2.1; measured x 2.00) on an unchanged elastic branch.
 #include "engine/scenario/builder.hpp"
 #include "engine/scenario/measure.hpp"
 #include "engine/scenario/runner.hpp"
@@ -29,7 +29,7 @@ namespace ballast {
 namespace {
 
 const std::string strip_file = std::string(BALLAST_SOURCE_DIR) + "/scenarios/calibration/geocell_strip_uts.yaml";
-constexpr double length = 0.030;  // m, the short strip (centres of its spheres within 1-29 mm)
+constexpr double length = 0.020;  // m, the short strip (centres of its spheres within 1-19 mm)
 constexpr double area = 2.6e-5;   // m^2, 13 x 2 mm
 
 // Affine stiffness bound K_aff (N/m) of the specimen between the two groups, at the stage start.
@@ -77,11 +77,11 @@ class AffineBound final : public RunObserver {
 /// Runs the short strip; strengths scaled by `factor`.
 SpecimenResult run(double factor, AffineBound& bound) {
   const std::vector<std::string> overrides{
-      "particles.0.hi=[0.013, 0.002, 0.030]", "walls.top.point=[0, 0, 0.030]",
-      "stages.bond.trim.hi=[0.013, 0.002, 0.030]", "stages.bond.groups.load.lo=[-1, -1, 0.028]",
-      // 50 mm/s for 5.5 mm (18 % of the 30 mm strip), 8 mm (27 %) with doubled strengths.
-      "stages.pull.duration=" + std::to_string(factor > 1.0 ? 0.16 : 0.11),
-      "measure.length=0.030", "output.progress_seconds=0",
+      "particles.0.hi=[0.013, 0.002, 0.020]", "walls.top.point=[0, 0, 0.020]",
+      "stages.bond.trim.hi=[0.013, 0.002, 0.020]", "stages.bond.groups.load.lo=[-1, -1, 0.018]",
+      // 50 mm/s for 3.6 mm (18 % of the 20 mm strip), 7 mm (35 %) with doubled strengths.
+      "stages.pull.duration=" + std::to_string(factor > 1.0 ? 0.14 : 0.072),
+      "measure.length=0.020", "output.progress_seconds=0",
       "bonds.0.tensile_strength=" + std::to_string(8.7e6 * factor),
       "bonds.0.cohesion=" + std::to_string(3.98e7 * factor)};
   spec::Scenario sc = io::load_scenario(strip_file, overrides);
@@ -128,7 +128,7 @@ TEST(GeocellStrip, ElasticSlopeUnderTheAffineBoundAndPeakScalesWithStrength) {
   const double gain = strong.peak_stress / base.peak_stress;
   std::printf("[strip] doubled sigma_c and c: peak %.4g MPa at %.2f %% (x %.3f)\n", strong.peak_stress / 1e6,
               strong.strain_at_peak * 100, gain);
-  EXPECT_LT(strong.strain_at_peak, 0.25);  // a peak inside the record, not its end
+  EXPECT_LT(strong.strain_at_peak, 0.32);  // a peak inside the record (to 35 %), not its end
   EXPECT_GT(gain, 1.4);
   EXPECT_LT(gain, 2.1);
   // Same elastic branch: the strengths do not enter the stiffness.
