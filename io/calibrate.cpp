@@ -5,6 +5,7 @@
 #include "io/calibrate.hpp"
 
 #include "io/input_error.hpp"
+#include "io/run_hash.hpp"
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
@@ -23,15 +24,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Vec = Eigen::VectorXd;
-
-/// FNV-1a, 64 bit: a stable hash (std::hash is not stable across builds).
-std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ull) {
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 std::string g17(double v) {
   char buf[40];
@@ -352,14 +344,7 @@ void write_reports(const Calibration& c, const fs::path& dir, const CalibrationO
 }  // namespace
 
 std::string evaluation_hash(const Calibration& c, const std::vector<std::string>& overrides, int ranks) {
-  std::uint64_t h = fnv1a("ballast calibrate v1\n");
-  h = fnv1a(c.scenario_text, h);
-  for (const auto& o : overrides) h = fnv1a("\n--set " + o, h);
-  // The specimen settles differently at another rank count (summation order), so it is another run.
-  h = fnv1a("\nranks " + std::to_string(ranks), h);
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return run_hash("ballast calibrate v1", c.scenario_text, overrides, ranks);
 }
 
 CalibrationOutcome calibrate(const Calibration& c, const CalibrationSettings& s, const Reducer& world,

@@ -4,6 +4,7 @@
 #include "io/loop.hpp"
 
 #include "engine/optimize/least_squares.hpp"
+#include "io/run_hash.hpp"
 #include "io/scenario_yaml.hpp"
 
 #include <algorithm>
@@ -22,18 +23,6 @@ std::string format_value(double v) {
   out.precision(12);
   out << v;
   return out.str();
-}
-
-// FNV-1a of the text, as 16 hex digits: the cache key of a simulation.
-std::string hash_text(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 double column_value(const CurvePoint& p, const std::string& name) {
@@ -68,6 +57,11 @@ class Evaluator {
             const Reducer& comm)
       : config_(c), data_(d), simulate_(s), cache_dir_(std::move(cache_dir)), log_(log), comm_(comm) {
     if (!cache_dir_.empty() && comm_.rank() == 0) std::filesystem::create_directories(cache_dir_);
+    // The key covers the scenario's text, so an edited scenario is never answered from the cache.
+    std::ifstream in(config_.scenario);
+    std::stringstream text;
+    text << in.rdbuf();
+    scenario_text_ = text.str();
   }
 
   /// Simulated y at each measured point of curve `k`, for the given overrides (empty on failure).
@@ -80,9 +74,7 @@ class Evaluator {
       ov.push_back(b.key + "=" + format_value(b.offset + b.scale * mc.conditions[c]));
     }
     ov.insert(ov.end(), model_overrides.begin(), model_overrides.end());
-    std::string key_text = config_.scenario;
-    for (const auto& o : ov) key_text += "\n" + o;
-    const std::string key = hash_text(key_text);
+    const std::string key = run_hash("ballast loop v1", scenario_text_, ov, comm_.size());
     auto it = cache_.find(key);
     if (it == cache_.end()) it = cache_.emplace(key, load_or_run(key, ov)).first;
     const auto& [xs, ys, ok] = it->second;
@@ -168,6 +160,7 @@ class Evaluator {
   std::string cache_dir_;
   const LoopLog& log_;
   const Reducer& comm_;
+  std::string scenario_text_;
   std::map<std::string, Stored> cache_;
   int simulations_ = 0;
 };
