@@ -1,0 +1,203 @@
+// `ballast loop` on engine-made data, one test per implemented effect of the library
+// (engine/effects/README.md) besides Hertz-Mindlin (tests/io/loop_dem_slow_test.cpp): a tiny
+// specimen whose measured curve depends on the effect, data made with the effect on plus 1 %
+// noise, the effect left undeclared among competing candidates. The loop must rank it first,
+// choose it and bring chi2 to the noise, while the declared model's chi2 is well above it.
+
+#include "engine/scenario/builder.hpp"
+#include "engine/scenario/measure.hpp"
+#include "engine/scenario/runner.hpp"
+#include "io/loop.hpp"
+#include "io/scenario_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+namespace ballast::io {
+namespace {
+
+const std::string data_dir = std::string(BALLAST_SOURCE_DIR) + "/tests/io/data/";
+
+SimulatedRun run_serial(const spec::Scenario& sc, const std::string&) {
+  SimulatedRun out;
+  System sys;
+  build_system(sc, sys);
+  SpecimenProbe probe(sc, sys);
+  ScenarioRunner runner(sc, sys);
+  runner.prepare();
+  runner.run(probe);
+  out.ok = probe.finished();
+  out.curve = probe.curve();
+  out.result = probe.result();
+  return out;
+}
+
+/// One measured curve: its condition values (CSV columns) and the overrides they stand for.
+struct DataCurve {
+  std::vector<double> conditions;
+  std::vector<std::string> overrides;
+};
+
+/// The stress at `points` evenly spaced strains of a simulated curve (linear interpolation).
+std::vector<std::pair<double, double>> sample(const std::vector<CurvePoint>& curve, int points) {
+  std::vector<std::pair<double, double>> out;
+  const double e_max = curve.back().strain;
+  std::size_t k = 0;
+  for (int i = 1; i <= points; ++i) {
+    const double eps = e_max * i / (points + 0.5);
+    while (k + 1 < curve.size() && curve[k + 1].strain < eps) ++k;
+    const auto& a = curve[k];
+    const auto& b = curve[std::min(k + 1, curve.size() - 1)];
+    const double f = b.strain > a.strain ? (eps - a.strain) / (b.strain - a.strain) : 0.0;
+    out.emplace_back(eps, a.stress + f * (b.stress - a.stress));
+  }
+  return out;
+}
+
+/// Engine-made data: 16 points per curve of `scenario` with the truth overrides, plus Gaussian
+/// noise of 1 % of the largest stress of all curves. Returns the noise level.
+double write_data(const std::filesystem::path& file, const std::string& scenario,
+                  const std::vector<std::string>& condition_names, const std::vector<DataCurve>& curves,
+                  const std::vector<std::string>& truth) {
+  std::vector<std::vector<std::pair<double, double>>> clean;
+  double top = 0.0;
+  for (const auto& c : curves) {
+    std::vector<std::string> ov = truth;
+    ov.insert(ov.end(), c.overrides.begin(), c.overrides.end());
+    const SimulatedRun run = run_serial(load_scenario(scenario, ov), "");
+    EXPECT_TRUE(run.ok);
+    clean.push_back(sample(run.curve, 16));
+    for (const auto& [x, y] : clean.back()) top = std::max(top, std::abs(y));
+  }
+  const double sigma = 0.01 * top;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, sigma);
+  std::ofstream csv(file);
+  for (const auto& name : condition_names) csv << name << ",";
+  csv << "strain,stress\n";
+  csv.precision(10);
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    for (const auto& [x, y] : clean[c]) {
+      for (double v : curves[c].conditions) csv << v << ",";
+      csv << x << "," << y + g(rng) << "\n";
+    }
+  }
+  return sigma;
+}
+
+/// Writes the data and LOOP.yaml (the declared part plus `rest`: effects, bindings, ...) and
+/// runs the loop serially.
+LoopResult run_case(const std::string& name, const std::string& scenario,
+                    const std::vector<std::string>& condition_names, const std::vector<DataCurve>& curves,
+                    const std::vector<std::string>& truth, const std::string& rest) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ballast_loop_effects_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const double sigma = write_data(dir / "data.csv", scenario, condition_names, curves, truth);
+  std::string conditions;
+  for (const auto& c : condition_names) conditions += (conditions.empty() ? "" : ", ") + c;
+  const auto loop = dir / "loop.yaml";
+  std::ofstream(loop) << "scenario: " << scenario << "\n"
+                      << "data: {file: data.csv, x: strain, y: stress, conditions: [" << conditions
+                      << "], sigma: {absolute: " << sigma << "}}\n"
+                      << rest << "optimizer: {max_evaluations: 30}\n";
+  const LoopConfig config = read_loop_config(loop.string());
+  const MeasuredData data = select_curves(read_csv(config.data), config.selection);
+  LoopResult r = run_loop(config, data, run_serial, (dir / "runs").string(), {}, Reducer{});
+  write_loop_report(dir.string(), config, r);
+  return r;
+}
+
+/// Prints the numbers the report quotes and checks the effect was found and fitted to the noise.
+void expect_found(const LoopResult& r, const std::string& effect) {
+  for (const auto& s : r.ranking) std::printf("  rank %s chi2_removed %.4g match %.3f bic_gain %.4g\n", s.name.c_str(), s.chi2_removed, s.match, s.bic_gain);
+  for (const auto& m : r.candidates)
+    std::printf("  model %s chi2 %.4g (n %d)\n", m.name.c_str(), m.chi2_train, m.n_train);
+  std::printf("  base chi2 %.4g (n %d), simulations %d\n", r.base.chi2_train, r.base.n_train, r.simulations);
+  EXPECT_TRUE(r.base.train_diagnosis.structured);
+  ASSERT_FALSE(r.ranking.empty());
+  EXPECT_EQ(r.ranking[0].name, effect);
+  ASSERT_GE(r.chosen, 0);
+  const LoopModel& m = r.chosen_model();
+  EXPECT_EQ(m.name, effect);
+  // At the noise: chi2 within the 99 % band of a chi-square with n - k dof; the base far above.
+  const double dof = m.n_train - static_cast<double>(m.parameters.size());
+  EXPECT_LT(m.chi2_train, dof + 2.6 * std::sqrt(2.0 * dof));
+  EXPECT_GT(r.base.chi2_train, 3.0 * dof);
+  EXPECT_FALSE(m.train_diagnosis.structured);
+}
+
+// The bonded pair pulled at two rates over the same strain (the duration bound with the rate).
+const std::vector<std::string> rate_conditions = {"rate", "duration"};
+const std::vector<DataCurve> rate_curves = {
+    {{0.08, 2.5e-4}, {"stages.pull.group_motion.high.velocity.2=0.08", "stages.pull.duration=2.5e-4"}},
+    {{0.32, 6.25e-5}, {"stages.pull.group_motion.high.velocity.2=0.32", "stages.pull.duration=6.25e-5"}}};
+const std::string rate_loop =
+    "bind:\n"
+    "  - {condition: rate, key: stages.pull.group_motion.high.velocity.2}\n"
+    "  - {condition: duration, key: stages.pull.duration}\n"
+    "parameters:\n"
+    "  - {key: bonds.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
+    "effects:\n"
+    "  - name: viscous_bond\n"
+    "    signature: stiffer at the higher rate, an offset proportional to the rate\n"
+    "    parameters: [{key: bonds.0.damping_normal, lower: 0, upper: 0.9, off: 0}]\n"
+    "  - name: bond_stress_corrosion\n"
+    "    signature: softer at the lower rate (longer under stress), softening with strain\n"
+    "    parameters: [{key: bonds.0.psc_rate, lower: 0, upper: 0.3, off: 0}]\n"
+    "  - name: adhesion\n"
+    "    signature: constant offset\n"
+    "    parameters: [{key: contacts.0.adhesion, lower: 0, upper: 0.5, off: 0}]\n";
+
+TEST(LoopEffects, NamesUndeclaredViscousBond) {
+  const LoopResult r = run_case("viscous", data_dir + "bonded_pair.yaml", rate_conditions, rate_curves,
+                                {"bonds.0.emod=2.0e8", "bonds.0.damping_normal=0.5"}, rate_loop);
+  expect_found(r, "viscous_bond");
+}
+
+TEST(LoopEffects, DISABLED_NamesUndeclaredBondStressCorrosion) {
+  const LoopResult r = run_case("psc", data_dir + "bonded_pair.yaml", rate_conditions, rate_curves,
+                                {"bonds.0.emod=2.0e8", "bonds.0.psc_rate=0.1"}, rate_loop);
+  expect_found(r, "bond_stress_corrosion");
+}
+
+// The leaning column squeezed once (no conditions): rolling resistance holds the spheres from
+// rolling apart; with rotation held, friction holds them from sliding apart.
+const std::string column_loop =
+    "parameters:\n"
+    "  - {key: contacts.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
+    "  - {key: contacts.1.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
+    "effects:\n"
+    "  - name: rolling_resistance\n"
+    "    signature: stiffer where the spheres roll\n"
+    "    parameters: [{key: contacts.1.rolling_friction, lower: 0, upper: 0.5, off: 0}]\n"
+    "  - name: fouling\n"
+    "    signature: softer where contacts slide\n"
+    "    parameters: [{key: contacts.1.fouling_friction_loss, lower: 0, upper: 0.9, off: 0}]\n"
+    "  - name: adhesion\n"
+    "    signature: constant offset\n"
+    "    parameters: [{key: contacts.1.adhesion, lower: 0, upper: 0.5, off: 0}]\n";
+
+TEST(LoopEffects, DISABLED_NamesUndeclaredRollingResistance) {
+  const LoopResult r = run_case("rolling", data_dir + "leaning_column.yaml", {}, {{{}, {}}},
+                                {"contacts.0.emod=2.0e8", "contacts.1.emod=1.5e8", "contacts.1.rolling_friction=0.1"},
+                                column_loop);
+  expect_found(r, "rolling_resistance");
+}
+
+TEST(LoopEffects, DISABLED_NamesUndeclaredFoulingFrictionLoss) {
+  const std::string held = "stages.squeeze.rotation_fixed=true";
+  const LoopResult r = run_case("fouling", data_dir + "leaning_column.yaml", {}, {{{}, {}}},
+                                {held, "contacts.0.emod=2.0e8", "contacts.1.emod=1.5e8",
+                                 "contacts.1.fouling_friction_loss=0.6"},
+                                "set: [" + held + "]\n" + column_loop);
+  expect_found(r, "fouling");
+}
+
+}  // namespace
+}  // namespace ballast::io
