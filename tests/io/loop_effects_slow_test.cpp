@@ -149,7 +149,7 @@ const std::string rate_loop =
     "    parameters: [{key: bonds.0.damping_normal, lower: 0, upper: 0.9, off: 0}]\n"
     "  - name: bond_stress_corrosion\n"
     "    signature: softer at the lower rate (longer under stress), softening with strain\n"
-    "    parameters: [{key: bonds.0.psc_rate, lower: 0, upper: 0.3, off: 0}]\n"
+    "    parameters: [{key: bonds.0.psc_rate, lower: 0, upper: 1.0, off: 0}]\n"
     "  - name: adhesion\n"
     "    signature: constant offset\n"
     "    parameters: [{key: contacts.0.adhesion, lower: 0, upper: 0.5, off: 0}]\n";
@@ -160,9 +160,9 @@ TEST(LoopEffects, NamesUndeclaredViscousBond) {
   expect_found(r, "viscous_bond");
 }
 
-TEST(LoopEffects, DISABLED_NamesUndeclaredBondStressCorrosion) {
+TEST(LoopEffects, NamesUndeclaredBondStressCorrosion) {
   const LoopResult r = run_case("psc", data_dir + "bonded_pair.yaml", rate_conditions, rate_curves,
-                                {"bonds.0.emod=2.0e8", "bonds.0.psc_rate=0.1"}, rate_loop);
+                                {"bonds.0.emod=2.0e8", "bonds.0.psc_rate=0.3"}, rate_loop);
   expect_found(r, "bond_stress_corrosion");
 }
 
@@ -171,30 +171,29 @@ TEST(LoopEffects, DISABLED_NamesUndeclaredBondStressCorrosion) {
 const std::string column_loop =
     "parameters:\n"
     "  - {key: contacts.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
-    "  - {key: contacts.1.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
     "effects:\n"
     "  - name: rolling_resistance\n"
     "    signature: stiffer where the spheres roll\n"
-    "    parameters: [{key: contacts.1.rolling_friction, lower: 0, upper: 0.5, off: 0}]\n"
+    "    parameters: [{key: contacts.0.rolling_friction, lower: 0, upper: 0.5, off: 0}]\n"
     "  - name: fouling\n"
     "    signature: softer where contacts slide\n"
-    "    parameters: [{key: contacts.1.fouling_friction_loss, lower: 0, upper: 0.9, off: 0}]\n"
+    "    parameters: [{key: contacts.0.fouling_friction_loss, lower: 0, upper: 0.9, off: 0}]\n"
     "  - name: adhesion\n"
     "    signature: constant offset\n"
-    "    parameters: [{key: contacts.1.adhesion, lower: 0, upper: 0.5, off: 0}]\n";
+    "    parameters: [{key: contacts.0.adhesion, lower: 0, upper: 0.5, off: 0}]\n";
 
 TEST(LoopEffects, DISABLED_NamesUndeclaredRollingResistance) {
+  const std::string slippery = "contacts.0.friction=0.2";
   const LoopResult r = run_case("rolling", data_dir + "leaning_column.yaml", {}, {{{}, {}}},
-                                {"contacts.0.emod=2.0e8", "contacts.1.emod=1.5e8", "contacts.1.rolling_friction=0.1"},
-                                column_loop);
+                                {slippery, "contacts.0.emod=2.0e8", "contacts.0.rolling_friction=0.1"},
+                                "set: [" + slippery + "]\n" + column_loop);
   expect_found(r, "rolling_resistance");
 }
 
 TEST(LoopEffects, DISABLED_NamesUndeclaredFoulingFrictionLoss) {
   const std::string held = "stages.squeeze.rotation_fixed=true";
   const LoopResult r = run_case("fouling", data_dir + "leaning_column.yaml", {}, {{{}, {}}},
-                                {held, "contacts.0.emod=2.0e8", "contacts.1.emod=1.5e8",
-                                 "contacts.1.fouling_friction_loss=0.6"},
+                                {held, "contacts.0.emod=2.0e8", "contacts.0.fouling_friction_loss=0.6"},
                                 "set: [" + held + "]\n" + column_loop);
   expect_found(r, "fouling");
 }
