@@ -166,35 +166,41 @@ TEST(LoopEffects, NamesUndeclaredBondStressCorrosion) {
   expect_found(r, "bond_stress_corrosion");
 }
 
-// The leaning column squeezed once (no conditions): rolling resistance holds the spheres from
-// rolling apart; with rotation held, friction holds them from sliding apart.
+// The leaning column and the same two spheres stacked straight, rotation held: the straight one
+// fixes the contact stiffness, the leaning one stands on friction, and a friction loss softens it
+// (partial slip) where a stiffer or softer contact would change both alike.
+const std::vector<std::string> column_conditions = {"upper_x", "upper_z", "top_z"};
+DataCurve column_curve(double x, double z, double top) {
+  return {{x, z, top},
+          {"particles.0.spheres.1.position.0=" + std::to_string(x),
+           "particles.0.spheres.1.position.2=" + std::to_string(z), "walls.top.point.2=" + std::to_string(top)}};
+}
+const std::vector<DataCurve> column_curves = {column_curve(0.001, 0.0027320508, 0.0037320508),
+                                              column_curve(0.0, 0.003, 0.004)};
+const std::string held = "stages.squeeze.rotation_fixed=true";
 const std::string column_loop =
+    "set: [" + held + "]\n"
+    "bind:\n"
+    "  - {condition: upper_x, key: particles.0.spheres.1.position.0}\n"
+    "  - {condition: upper_z, key: particles.0.spheres.1.position.2}\n"
+    "  - {condition: top_z, key: walls.top.point.2}\n"
     "parameters:\n"
     "  - {key: contacts.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
     "effects:\n"
+    "  - name: fouling\n"
+    "    signature: softer where contacts are close to sliding\n"
+    "    parameters: [{key: contacts.0.fouling_friction_loss, lower: 0, upper: 0.9, off: 0}]\n"
     "  - name: rolling_resistance\n"
     "    signature: stiffer where the spheres roll\n"
     "    parameters: [{key: contacts.0.rolling_friction, lower: 0, upper: 0.5, off: 0}]\n"
-    "  - name: fouling\n"
-    "    signature: softer where contacts slide\n"
-    "    parameters: [{key: contacts.0.fouling_friction_loss, lower: 0, upper: 0.9, off: 0}]\n"
     "  - name: adhesion\n"
     "    signature: constant offset\n"
     "    parameters: [{key: contacts.0.adhesion, lower: 0, upper: 0.5, off: 0}]\n";
 
-TEST(LoopEffects, DISABLED_NamesUndeclaredRollingResistance) {
-  const std::string slippery = "contacts.0.friction=0.2";
-  const LoopResult r = run_case("rolling", data_dir + "leaning_column.yaml", {}, {{{}, {}}},
-                                {slippery, "contacts.0.emod=2.0e8", "contacts.0.rolling_friction=0.1"},
-                                "set: [" + slippery + "]\n" + column_loop);
-  expect_found(r, "rolling_resistance");
-}
-
-TEST(LoopEffects, DISABLED_NamesUndeclaredFoulingFrictionLoss) {
-  const std::string held = "stages.squeeze.rotation_fixed=true";
-  const LoopResult r = run_case("fouling", data_dir + "leaning_column.yaml", {}, {{{}, {}}},
-                                {held, "contacts.0.emod=2.0e8", "contacts.0.fouling_friction_loss=0.6"},
-                                "set: [" + held + "]\n" + column_loop);
+TEST(LoopEffects, NamesUndeclaredFoulingFrictionLoss) {
+  const LoopResult r = run_case("fouling", data_dir + "leaning_column.yaml", column_conditions, column_curves,
+                                {held, "contacts.0.emod=2.0e8", "contacts.0.fouling_friction_loss=0.4"},
+                                column_loop);
   expect_found(r, "fouling");
 }
 

@@ -1,8 +1,9 @@
 # Two spheres stacked at 30 degrees from the vertical between two platens: the upper one leans on
-# the lower one, so squeezing them makes them roll or slide apart unless friction holds them:
-# free or held in rotation, they stand while friction >= tan 15 deg (0.268); below that only
-# rolling resistance keeps them standing, and a friction loss brings them down
-# (tests/io/loop_effects_slow_test.cpp). Upper centre: (2R sin 30, 0, R + 2R cos 30).
+# the lower one, so squeezing them makes them slide apart unless friction holds them: free or
+# held in rotation they stand while friction >= tan 15 deg (0.268), with partial slip (a softer
+# column) as friction approaches it. The loop test binds the upper sphere and the top platen to
+# a straight stack as well (tests/io/loop_effects_slow_test.cpp).
+# Upper centre: (2R sin 30, 0, R + 2R cos 30).
 name: leaning_column
 domain: {lo: [-0.01, -0.01, -0.01], hi: [0.01, 0.01, 0.01]}
 local_damping: 0.7
