@@ -204,5 +204,27 @@ TEST(LoopEffects, NamesUndeclaredFoulingFrictionLoss) {
   expect_found(r, "fouling");
 }
 
+// A sphere pushed along a plane (one curve): rolling freely it needs no push, with rolling
+// resistance the push is mu_r times its weight; adhesion or a friction loss at the plane change
+// nothing while it rolls.
+TEST(LoopEffects, NamesUndeclaredRollingResistance) {
+  const LoopResult r = run_case("rolling", data_dir + "rolling_sphere.yaml", {}, {{{}, {}}},
+                                {"contacts.0.emod=2.0e8", "contacts.0.rolling_friction=0.1"},
+                                "parameters:\n"
+                                "  - {key: contacts.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
+                                "effects:\n"
+                                "  - name: rolling_resistance\n"
+                                "    signature: a steady push where the sphere rolls\n"
+                                "    parameters: [{key: contacts.0.rolling_friction, lower: 0, upper: 0.5, off: 0}]\n"
+                                "  - name: adhesion\n"
+                                "    signature: constant offset\n"
+                                "    parameters: [{key: contacts.0.adhesion, lower: 0, upper: 1.0e-4, off: 0}]\n"
+                                "  - name: fouling\n"
+                                "    signature: less friction\n"
+                                "    set: [contacts.0.fouling_index=1.0]\n"
+                                "    parameters: [{key: contacts.0.fouling_friction_loss, lower: 0, upper: 0.9, off: 0}]\n");
+  expect_found(r, "rolling_resistance");
+}
+
 }  // namespace
 }  // namespace ballast::io
