@@ -226,5 +226,32 @@ TEST(LoopEffects, NamesUndeclaredRollingResistance) {
   expect_found(r, "rolling_resistance");
 }
 
+// The same sphere under two gravities with rolling resistance declared: the push is
+// mu_r (W + F_a), so an adhesion F_a at the plane adds a push that does not scale with the weight.
+// (A shear dashpot at the plane, not in the library, has the same linearised signature at one
+// pushing rate; its recalibration does not fit, so it is left out of the ranking asserted here.)
+TEST(LoopEffects, NamesUndeclaredAdhesion) {
+  const std::vector<DataCurve> curves = {{{9.81}, {"gravity.2=-9.81"}}, {{19.62}, {"gravity.2=-19.62"}}};
+  const LoopResult r = run_case("adhesion", data_dir + "rolling_sphere.yaml", {"g"}, curves,
+                                {"contacts.0.emod=2.0e8", "contacts.0.rolling_friction=0.1", "contacts.0.adhesion=5.0e-5"},
+                                "bind: [{condition: g, key: gravity.2, scale: -1}]\n"
+                                "parameters:\n"
+                                "  - {key: contacts.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
+                                "  - {key: contacts.0.rolling_friction, lower: 0.01, upper: 0.5}\n"
+                                "effects:\n"
+                                "  - name: adhesion\n"
+                                "    signature: a push that does not scale with the weight\n"
+                                "    parameters: [{key: contacts.0.adhesion, lower: 0, upper: 2.0e-4, off: 0}]\n"
+                                "  - name: fouling\n"
+                                "    signature: less friction\n"
+                                "    set: [contacts.0.fouling_index=1.0]\n"
+                                "    parameters: [{key: contacts.0.fouling_friction_loss, lower: 0, upper: 0.9, off: 0}]\n"
+                                "  - name: hertz_mindlin\n"
+                                "    signature: stiffening with load\n"
+                                "    set: [contacts.0.model=hertz_mindlin, contacts.0.poisson=0.25]\n"
+                                "    parameters: [{key: contacts.0.youngs_modulus, lower: 1.0e8, upper: 1.0e11, log: true}]\n");
+  expect_found(r, "adhesion");
+}
+
 }  // namespace
 }  // namespace ballast::io
