@@ -115,7 +115,9 @@ LoopResult run_case(const std::string& name, const std::string& scenario,
 
 /// Prints the numbers the report quotes and checks the effect was found and fitted to the noise.
 void expect_found(const LoopResult& r, const std::string& effect) {
-  for (const auto& s : r.ranking) std::printf("  rank %s chi2_removed %.4g match %.3f bic_gain %.4g\n", s.name.c_str(), s.chi2_removed, s.match, s.bic_gain);
+  for (const auto& s : r.ranking)
+    std::printf("  rank %s chi2_removed %.4g match %.3f bic_gain %.4g\n", s.name.c_str(), s.chi2_removed, s.match,
+                s.bic_gain);
   for (const auto& m : r.candidates)
     std::printf("  model %s chi2 %.4g (n %d)\n", m.name.c_str(), m.chi2_train, m.n_train);
   std::printf("  base chi2 %.4g (n %d), simulations %d\n", r.base.chi2_train, r.base.n_train, r.simulations);
