@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <utility>
 
 namespace ballast::io {
 namespace {
@@ -74,11 +75,17 @@ class Evaluator {
   std::vector<double> curve(std::size_t k, const std::vector<std::string>& model_overrides) {
     const MeasuredCurve& mc = data_.curves[k];
     std::vector<std::string> ov = config_.overrides;
+    // Bindings naming the same key add up (e.g. an axial stress sigma3 + q from two conditions).
+    std::vector<std::pair<std::string, double>> bound;
     for (const auto& b : config_.bindings) {
       const auto it = std::find(data_.condition_names.begin(), data_.condition_names.end(), b.condition);
       const auto c = static_cast<std::size_t>(it - data_.condition_names.begin());
-      ov.push_back(b.key + "=" + format_value(b.offset + b.scale * mc.conditions[c]));
+      const double v = b.offset + b.scale * mc.conditions[c];
+      const auto same = std::find_if(bound.begin(), bound.end(), [&](const auto& e) { return e.first == b.key; });
+      if (same == bound.end()) bound.emplace_back(b.key, v);
+      else same->second += v;
     }
+    for (const auto& [key, v] : bound) ov.push_back(key + "=" + format_value(v));
     ov.insert(ov.end(), model_overrides.begin(), model_overrides.end());
     std::string key_text = config_.scenario;
     for (const auto& o : ov) key_text += "\n" + o;
