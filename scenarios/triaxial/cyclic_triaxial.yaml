@@ -34,28 +34,37 @@ particles:
     hi: [0.15, 0.15, 0.30]
     count: 40
 walls:
-  # Stress areas are nominal: 150 x 150 mm for the platens, 150 x 230 mm (the consolidated
-  # height, README.md) for the sides; a servo keeps its area while the specimen deforms.
-  - {name: bottom, material: steel, type: plane, point: [0, 0, 0], normal: [0, 0, 1], area: 0.0225}
-  - {name: top, material: steel, type: plane, point: [0, 0, 0.31], normal: [0, 0, -1], area: 0.0225}
-  - {name: west, material: membrane, type: plane, point: [0, 0, 0], normal: [1, 0, 0], area: 0.0345}
-  - {name: east, material: membrane, type: plane, point: [0.15, 0, 0], normal: [-1, 0, 0], area: 0.0345}
-  - {name: south, material: membrane, type: plane, point: [0, 0, 0], normal: [0, 1, 0], area: 0.0345}
-  - {name: north, material: membrane, type: plane, point: [0, 0.15, 0], normal: [0, -1, 0], area: 0.0345}
+  # Stress areas are those of the compacted specimen (about 113 x 110 x 250 mm after compaction, README.md), fixed:
+  # a servo keeps its area while the specimen deforms.
+  - {name: bottom, material: steel, type: plane, point: [0, 0, 0], normal: [0, 0, 1], area: 0.0125}
+  - {name: top, material: steel, type: plane, point: [0, 0, 0.31], normal: [0, 0, -1], area: 0.0125}
+  - {name: west, material: membrane, type: plane, point: [0, 0, 0], normal: [1, 0, 0], area: 0.0280}
+  - {name: east, material: membrane, type: plane, point: [0.15, 0, 0], normal: [-1, 0, 0], area: 0.0280}
+  - {name: south, material: membrane, type: plane, point: [0, 0, 0], normal: [0, 1, 0], area: 0.0280}
+  - {name: north, material: membrane, type: plane, point: [0, 0.15, 0], normal: [0, -1, 0], area: 0.0280}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
-  # Poured at 10 g under a light platen (2 kPa) inside the fixed side walls.
+  # Settled under a light platen (2 kPa) inside the fixed side walls (at 10 g; the scaled masses
+  # barely move under gravity, the platen does the work).
   - name: pour
-    solve_ratio: 5.0e-3
-    max_steps: 4000
+    steps: 2000
     local_damping: 0.7
     gravity: [0, 0, -98.1]
     wall_motion:
       top: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
-  # Isotropic consolidation: sides at sigma3, the platen at sigma3 + 10 kPa seating stress.
-  - name: consolidate
-    solve_ratio: 2.0e-3
-    max_steps: 5000
+  # Compaction (the laboratory compacts in layers): 150 kPa on all five servos, then confinement
+  # at sigma3 with the platen at sigma3 + 10 kPa seating stress.
+  - name: compact
+    steps: 5000
+    local_damping: 0.7
+    wall_motion:
+      top: {type: servo, direction: [0, 0, -1], target_stress: 1.5e5, max_speed: 0.2}
+      west: {type: servo, direction: [1, 0, 0], target_stress: 1.5e5, max_speed: 0.2}
+      east: {type: servo, direction: [-1, 0, 0], target_stress: 1.5e5, max_speed: 0.2}
+      south: {type: servo, direction: [0, 1, 0], target_stress: 1.5e5, max_speed: 0.2}
+      north: {type: servo, direction: [0, -1, 0], target_stress: 1.5e5, max_speed: 0.2}
+  - name: confine
+    steps: 2000
     local_damping: 0.7
     wall_motion:
       top: {type: servo, direction: [0, 0, -1], target_stress: 4.0e4, max_speed: 0.2}
@@ -82,7 +91,7 @@ measure:
   axis: [0, 0, 1]
   force: [top]
   gauge: [bottom, top]
-  area: 0.0225
+  area: 0.0125
   frequency: 20.0
 output:
   directory: out/triaxial_cyclic

@@ -3,33 +3,35 @@
 # (sigma3, qmax, f). The choices (sigma, x_range, holdout, candidates) are argued in README.md.
 name: loop_sun2016
 scenario: cyclic_triaxial.yaml
+# 2 s of cycling: 10 cycles at 5 Hz (the lowest frequency), 120 at 60 Hz; 40,000 steps.
+set: [stages.cyclic.duration=2.0]
 data:
-  file: /work/shared/reference/sun2016_ballast_frequency_cyclic_triaxial.csv
+  file: ../../../shared/reference/sun2016_ballast_frequency_cyclic_triaxial.csv
   x: N
   y: strain
   conditions: [sigma3_kPa, qmax_kPa, f_Hz]
   where: {quantity: axial}
   sigma: {absolute: 0.002}
-  x_range: [1, 20]
+  x_range: [1, 10]
 bind:
-  # Confining stress on the four side walls, in consolidation (stage 2) and cycling (stage 3).
-  - {condition: sigma3_kPa, key: stages.2.wall_motion.west.target_stress, scale: 1000}
-  - {condition: sigma3_kPa, key: stages.2.wall_motion.east.target_stress, scale: 1000}
-  - {condition: sigma3_kPa, key: stages.2.wall_motion.south.target_stress, scale: 1000}
-  - {condition: sigma3_kPa, key: stages.2.wall_motion.north.target_stress, scale: 1000}
-  - {condition: sigma3_kPa, key: stages.3.wall_motion.west.target_stress, scale: 1000}
-  - {condition: sigma3_kPa, key: stages.3.wall_motion.east.target_stress, scale: 1000}
-  - {condition: sigma3_kPa, key: stages.3.wall_motion.south.target_stress, scale: 1000}
-  - {condition: sigma3_kPa, key: stages.3.wall_motion.north.target_stress, scale: 1000}
-  # Platen: sigma3 + 10 kPa seating in consolidation; in cycling sigma1 between sigma3 + 10 kPa
+  # Confining stress on the four side walls, in confinement and cycling.
+  - {condition: sigma3_kPa, key: stages.confine.wall_motion.west.target_stress, scale: 1000}
+  - {condition: sigma3_kPa, key: stages.confine.wall_motion.east.target_stress, scale: 1000}
+  - {condition: sigma3_kPa, key: stages.confine.wall_motion.south.target_stress, scale: 1000}
+  - {condition: sigma3_kPa, key: stages.confine.wall_motion.north.target_stress, scale: 1000}
+  - {condition: sigma3_kPa, key: stages.cyclic.wall_motion.west.target_stress, scale: 1000}
+  - {condition: sigma3_kPa, key: stages.cyclic.wall_motion.east.target_stress, scale: 1000}
+  - {condition: sigma3_kPa, key: stages.cyclic.wall_motion.south.target_stress, scale: 1000}
+  - {condition: sigma3_kPa, key: stages.cyclic.wall_motion.north.target_stress, scale: 1000}
+  # Platen: sigma3 + 10 kPa seating in confinement; in cycling sigma1 between sigma3 + 10 kPa
   # and sigma3 + qmax, i.e. mean = sigma3 + qmax / 2 + 5 kPa, amplitude = qmax / 2 - 5 kPa
   # (bindings of one key add up).
-  - {condition: sigma3_kPa, key: stages.2.wall_motion.top.target_stress, scale: 1000, offset: 1.0e4}
-  - {condition: sigma3_kPa, key: stages.3.wall_motion.top.target_stress, scale: 1000, offset: 5.0e3}
-  - {condition: qmax_kPa, key: stages.3.wall_motion.top.target_stress, scale: 500}
-  - {condition: qmax_kPa, key: stages.3.wall_motion.top.cyclic_amplitude, scale: 500, offset: -5.0e3}
+  - {condition: sigma3_kPa, key: stages.confine.wall_motion.top.target_stress, scale: 1000, offset: 1.0e4}
+  - {condition: sigma3_kPa, key: stages.cyclic.wall_motion.top.target_stress, scale: 1000, offset: 5.0e3}
+  - {condition: qmax_kPa, key: stages.cyclic.wall_motion.top.target_stress, scale: 500}
+  - {condition: qmax_kPa, key: stages.cyclic.wall_motion.top.cyclic_amplitude, scale: 500, offset: -5.0e3}
   # Frequency in real (mass-scaled) time; the measure block keeps the load minimum of each cycle.
-  - {condition: f_Hz, key: stages.3.wall_motion.top.cyclic_frequency}
+  - {condition: f_Hz, key: stages.cyclic.wall_motion.top.cyclic_frequency}
   - {condition: f_Hz, key: measure.frequency}
 observable: {x: cycle, y: strain}
 parameters:

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace ballast::io {
 namespace {
@@ -149,6 +151,47 @@ TEST(Loop, BadLoopFilesNameTheKey) {
   expect("lower: 5.0e7, upper: 1.0e9", "lower: 5.0e9, upper: 1.0e9", "parameters[0].upper");
   expect("lower: 0, upper: 2, off: 0", "lower: 0, upper: 2, off: 3", "effects[0].parameters[0].off");
   std::filesystem::remove_all(f.dir);
+}
+
+// Two conditions bound to one key add up (an axial stress sigma3 + q): the scenario each run sees
+// carries local_damping = offset + sum of scale x condition, not the last binding alone.
+TEST(Loop, BindingsOfOneKeyAddUp) {
+  const auto dir = std::filesystem::temp_directory_path() / "ballast_loop_test_sum";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream csv(dir / "data.csv");
+    csv << "a,b,strain,stress\n";
+    for (const auto& [a, b] : {std::pair{0.1, 0.2}, std::pair{0.3, 0.05}})
+      for (int k = 1; k <= 5; ++k) csv << a << "," << b << "," << 0.004 * k << "," << 8.0e5 * k << "\n";
+  }
+  std::ofstream(dir / "loop.yaml")
+      << "scenario: " << scenario_file << "\n"
+      << "data: {file: data.csv, x: strain, y: stress, conditions: [a, b], sigma: {absolute: 1.0e4}}\n"
+      << "bind: [{condition: a, key: local_damping, offset: 0.05}, {condition: b, key: local_damping, scale: 2}]\n"
+      << "observable: {x: strain, y: stress}\n"
+      << "parameters: [{key: contacts.0.emod, lower: 5.0e7, upper: 1.0e9, log: true}]\n"
+      << "optimizer: {max_evaluations: 4}\n";
+  const LoopConfig config = read_loop_config((dir / "loop.yaml").string());
+  const MeasuredData data = select_curves(read_csv(config.data), config.selection);
+  std::vector<double> seen;
+  const Simulate record = [&](const spec::Scenario& sc, const std::string& run_dir) {
+    seen.push_back(sc.local_damping);
+    return closed_form(sc, run_dir);
+  };
+  (void)run_loop(config, data, record, (dir / "runs").string(), {}, Reducer{});
+  ASSERT_FALSE(seen.empty());
+  // Curve (0.1, 0.2): 0.05 + 0.1 + 2 x 0.2 = 0.55; curve (0.3, 0.05): 0.05 + 0.3 + 0.1 = 0.45.
+  // The last binding alone would give 0.4 and 0.1.
+  int first = 0, second = 0;
+  for (const double v : seen) {
+    first += std::abs(v - 0.55) < 1e-12;
+    second += std::abs(v - 0.45) < 1e-12;
+  }
+  EXPECT_GT(first, 0);
+  EXPECT_GT(second, 0);
+  EXPECT_EQ(first + second, static_cast<int>(seen.size()));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
