@@ -34,7 +34,7 @@ particles:
     hi: [0.15, 0.15, 0.30]
     count: 40
 walls:
-  # Stress areas are those of the compacted specimen (about 113 x 110 x 250 mm after compaction, README.md), fixed:
+  # Stress areas: the compacted specimen's (113 x 109 x 279 mm, README.md), fixed:
   # a servo keeps its area while the specimen deforms.
   - {name: bottom, material: steel, type: plane, point: [0, 0, 0], normal: [0, 0, 1], area: 0.0125}
   - {name: top, material: steel, type: plane, point: [0, 0, 0.31], normal: [0, 0, -1], area: 0.0125}
