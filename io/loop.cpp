@@ -237,9 +237,38 @@ class LoopDriver {
     m.name = v.name;
     m.parameters = v.parameters;
     m.values = fit.best;
-    m.standard_error = fit.standard_error;
     m.evaluations = static_cast<int>(fit.history.size());
-    jacobian_ = fit.jacobian;
+    // The optimiser's model Jacobian can be poor after restarts; a one-sided finite difference
+    // at the best point (a step of 1 % of each range, in log for log parameters) costs one run per
+    // parameter and gives the covariance and the signature projection a sound footing.
+    const Eigen::VectorXd r0 = residuals(v, m.values, train_);
+    Eigen::MatrixXd jac = fit.jacobian;
+    if (r0.size() > 0) {
+      jac.resize(r0.size(), static_cast<Eigen::Index>(v.parameters.size()));
+      for (std::size_t j = 0; j < v.parameters.size(); ++j) {
+        const auto& p = v.parameters[j];
+        const auto i = static_cast<Eigen::Index>(j);
+        Eigen::VectorXd x = m.values;
+        const double up = p.log ? x(i) * std::pow(p.upper / p.lower, 0.01) : x(i) + 0.01 * (p.upper - p.lower);
+        const double down = p.log ? x(i) / std::pow(p.upper / p.lower, 0.01) : x(i) - 0.01 * (p.upper - p.lower);
+        x(i) = up <= p.upper ? up : down;
+        const Eigen::VectorXd r = residuals(v, x, train_);
+        if (r.size() == r0.size()) jac.col(i) = (r - r0) / (x(i) - m.values(i));
+        else jac.col(i).setZero();
+      }
+      ++m.evaluations;
+      m.evaluations += static_cast<int>(v.parameters.size());
+    }
+    jacobian_ = jac;
+    // Columns in physical units differ by many decades (a modulus in Pa beside a friction); the
+    // covariance is taken with each column scaled by its parameter's size and scaled back.
+    Eigen::VectorXd size(jac.cols());
+    for (Eigen::Index i = 0; i < jac.cols(); ++i) {
+      const auto& p = v.parameters[static_cast<std::size_t>(i)];
+      size(i) = p.log ? std::abs(m.values(i)) : p.upper - p.lower;
+    }
+    const Eigen::MatrixXd scaled_cov = optimize::linearised_covariance(jac * size.asDiagonal(), 1.0);
+    m.standard_error = scaled_cov.diagonal().cwiseSqrt().cwiseProduct(size);
     summarise(v, m);
     return m;
   }

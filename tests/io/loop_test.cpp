@@ -106,6 +106,12 @@ TEST(Loop, NamesTheHiddenStiffeningAndBringsTheErrorToTheNoise) {
   EXPECT_LT(m.chi2_holdout, 0.05 * r.base.chi2_holdout);
   EXPECT_NEAR(m.values(0) / 2.0e8, 1.0, 0.02);
   EXPECT_NEAR(m.values(1), 0.6, 0.05);
+  // Standard errors from the finite-difference Jacobian: finite, and the true values lie within
+  // 4 of them (linear least squares: the fit scatters by about one standard error).
+  ASSERT_EQ(m.standard_error.size(), 2);
+  EXPECT_TRUE(std::isfinite(m.standard_error(0)) && m.standard_error(0) > 0.0);
+  EXPECT_LT(std::abs(m.values(0) - 2.0e8), 4.0 * m.standard_error(0));
+  EXPECT_LT(std::abs(m.values(1) - 0.6), 4.0 * m.standard_error(1));
   EXPECT_FALSE(m.train_diagnosis.structured);
   write_loop_report(f.dir.string(), read_loop_config(f.loop), r);
   EXPECT_TRUE(std::filesystem::exists(f.dir / "loop.md"));
