@@ -196,8 +196,8 @@ class LoopDriver {
  public:
   LoopDriver(const LoopConfig& c, const MeasuredData& d, Evaluator& e, const LoopLog& log)
       : config_(c), data_(d), eval_(e), log_(log) {
-    for (std::size_t k = 0; k < d.curves.size(); ++k) (d.curves[k].held_out ? holdout_ : train_).push_back(k);
-    for (const auto k : train_) n_train_ += static_cast<int>(d.curves[k].x.size());
+    for (std::size_t k = 0; k < d.curves.size(); ++k)
+      if (!d.curves[k].held_out) train_.push_back(k);
   }
 
   /// Normalised residuals (measured - simulated) / sigma over the given curves; empty on failure.
@@ -256,8 +256,7 @@ class LoopDriver {
         if (r.size() == r0.size()) jac.col(i) = (r - r0) / (x(i) - m.values(i));
         else jac.col(i).setZero();
       }
-      ++m.evaluations;
-      m.evaluations += static_cast<int>(v.parameters.size());
+      m.evaluations += static_cast<int>(v.parameters.size());  // r0 is the best point, already run
     }
     jacobian_ = jac;
     // Columns in physical units differ by many decades (a modulus in Pa beside a friction); the
@@ -357,8 +356,7 @@ class LoopDriver {
   const MeasuredData& data_;
   Evaluator& eval_;
   const LoopLog& log_;
-  std::vector<std::size_t> train_, holdout_;
-  int n_train_ = 0;
+  std::vector<std::size_t> train_;  ///< curves the calibration sees (held-out ones are only summarised)
   Eigen::MatrixXd jacobian_;
 };
 

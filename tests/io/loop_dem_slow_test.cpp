@@ -5,11 +5,9 @@
 // and bring the misfit down to the noise; the same data made with the linear law must leave the
 // declared model in place.
 
-#include "engine/scenario/builder.hpp"
-#include "engine/scenario/measure.hpp"
-#include "engine/scenario/runner.hpp"
 #include "io/loop.hpp"
 #include "io/scenario_yaml.hpp"
+#include "tests/io/serial_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,19 +20,7 @@ namespace {
 
 const std::string column = std::string(BALLAST_SOURCE_DIR) + "/tests/io/data/column.yaml";
 
-SimulatedRun run_serial(const spec::Scenario& sc, const std::string&) {
-  SimulatedRun out;
-  System sys;
-  build_system(sc, sys);
-  SpecimenProbe probe(sc, sys);
-  ScenarioRunner runner(sc, sys);
-  runner.prepare();
-  runner.run(probe);
-  out.ok = probe.finished();
-  out.curve = probe.curve();
-  out.result = probe.result();
-  return out;
-}
+using test::run_serial;
 
 // Engine-made data: stress at 16 strains of the column with the given overrides, plus noise of
 // 1 % of the largest stress. Returns the noise level.

@@ -4,11 +4,9 @@
 // noise, the effect left undeclared among competing candidates. The loop must rank it first,
 // choose it and bring chi2 to the noise, while the declared model's chi2 is well above it.
 
-#include "engine/scenario/builder.hpp"
-#include "engine/scenario/measure.hpp"
-#include "engine/scenario/runner.hpp"
 #include "io/loop.hpp"
 #include "io/scenario_yaml.hpp"
+#include "tests/io/serial_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,19 +21,7 @@ namespace {
 
 const std::string data_dir = std::string(BALLAST_SOURCE_DIR) + "/tests/io/data/";
 
-SimulatedRun run_serial(const spec::Scenario& sc, const std::string&) {
-  SimulatedRun out;
-  System sys;
-  build_system(sc, sys);
-  SpecimenProbe probe(sc, sys);
-  ScenarioRunner runner(sc, sys);
-  runner.prepare();
-  runner.run(probe);
-  out.ok = probe.finished();
-  out.curve = probe.curve();
-  out.result = probe.result();
-  return out;
-}
+using test::run_serial;
 
 /// One measured curve: its condition values (CSV columns) and the overrides they stand for.
 struct DataCurve {
