@@ -344,7 +344,9 @@ void write_reports(const Calibration& c, const fs::path& dir, const CalibrationO
 }  // namespace
 
 std::string evaluation_hash(const Calibration& c, const std::vector<std::string>& overrides, int ranks) {
-  return run_hash("ballast calibrate v1", c.scenario_text, overrides, ranks);
+  // The files the scenario reads (templates, meshes) belong to the key as much as its text.
+  const spec::Scenario sc = parse_scenario(c.scenario_text, c.scenario_file, overrides);
+  return run_hash("ballast calibrate v1", scenario_inputs_text(c.scenario_text, sc), overrides, ranks);
 }
 
 CalibrationOutcome calibrate(const Calibration& c, const CalibrationSettings& s, const Reducer& world,

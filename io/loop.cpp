@@ -81,7 +81,14 @@ class Evaluator {
     }
     for (const auto& [key, v] : bound) ov.push_back(key + "=" + format_value(v));
     ov.insert(ov.end(), model_overrides.begin(), model_overrides.end());
-    const std::string key = run_hash("ballast loop v1", scenario_text_, ov, comm_.size());
+    // The files the scenario reads (templates, meshes) belong to the key as much as its text.
+    // A variant the scenario rejects is keyed on its text alone; its run reports the failure.
+    std::string inputs = scenario_text_;
+    try {
+      inputs = scenario_inputs_text(scenario_text_, load_scenario(config_.scenario, ov));
+    } catch (const std::exception&) {
+    }
+    const std::string key = run_hash("ballast loop v1", inputs, ov, comm_.size());
     auto it = cache_.find(key);
     if (it == cache_.end()) it = cache_.emplace(key, load_or_run(key, ov)).first;
     const auto& [xs, ys, ok] = it->second;
