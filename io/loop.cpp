@@ -74,7 +74,7 @@ class Evaluator {
     for (const auto& b : config_.bindings) {
       const auto it = std::find(data_.condition_names.begin(), data_.condition_names.end(), b.condition);
       const auto c = static_cast<std::size_t>(it - data_.condition_names.begin());
-      const double v = b.offset + b.scale * mc.conditions[c];
+      const double v = b.offset + b.scale * (b.power == 1.0 ? mc.conditions[c] : std::pow(mc.conditions[c], b.power));
       const auto same = std::find_if(bound.begin(), bound.end(), [&](const auto& e) { return e.first == b.key; });
       if (same == bound.end()) bound.emplace_back(b.key, v);
       else same->second += v;

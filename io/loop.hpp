@@ -39,10 +39,11 @@ struct LoopEffect {
   std::vector<std::string> overrides;  ///< extra fixed overrides that enable it (e.g. a model switch)
 };
 
-/// Binds a data condition to a scenario value: key = offset + scale * condition.
+/// Binds a data condition to a scenario value: key = offset + scale * condition^power
+/// (power -1: a duration of so many periods of a frequency).
 struct LoopBinding {
   std::string condition, key;
-  double scale = 1.0, offset = 0.0;
+  double scale = 1.0, offset = 0.0, power = 1.0;
 };
 
 /// What is compared with the data: a column of measure.csv against another, or a metric.

@@ -73,7 +73,17 @@ void read_data(const MapReader& top, LoopConfig& c) {
   s.conditions = read_strings(m, "conditions");
   if (m.has("where")) {
     const MapReader w(m.ctx(), m.at("where"), m.path("where"));
-    for (const auto& e : w.entries()) s.where[e.key] = yaml::read_string(m.ctx(), e.value, w.path(e.key));
+    // One value or a list of them per column.
+    for (const auto& e : w.entries()) {
+      auto& values = s.where[e.key];
+      if (e.value.IsSequence()) {
+        const YAML::Node& list = yaml::require_list(m.ctx(), e.value, w.path(e.key), 1);
+        for (std::size_t i = 0; i < list.size(); ++i)
+          values.push_back(yaml::read_string(m.ctx(), list[i], element(w.path(e.key), i)));
+      } else {
+        values.push_back(yaml::read_string(m.ctx(), e.value, w.path(e.key)));
+      }
+    }
   }
   const MapReader sig(m.ctx(), m.at("sigma"), m.path("sigma"));
   sig.allow({"column", "absolute", "relative"}, "the uncertainty");
@@ -104,7 +114,7 @@ LoopConfig parse(const Context& ctx, const YAML::Node& root) {
   c.overrides = read_strings(top, "set");
   read_data(top, c);
   each(top, "bind", 0, [&](const MapReader& m, const YAML::Node&) {
-    m.allow({"condition", "key", "scale", "offset"}, "a binding");
+    m.allow({"condition", "key", "scale", "offset", "power"}, "a binding");
     LoopBinding b;
     b.condition = m.string("condition");
     if (std::find(c.selection.conditions.begin(), c.selection.conditions.end(), b.condition) == c.selection.conditions.end())
@@ -112,6 +122,7 @@ LoopConfig parse(const Context& ctx, const YAML::Node& root) {
     b.key = m.string("key");
     b.scale = m.number_or("scale", Range::any, "", 1.0);
     b.offset = m.number_or("offset", Range::any, "", 0.0);
+    b.power = m.number_or("power", Range::any, "", 1.0);
     c.bindings.push_back(b);
   });
   if (top.has("observable")) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <numeric>
 #include <sstream>
@@ -71,6 +72,20 @@ CsvTable read_csv(const std::string& path) {
   return t;
 }
 
+namespace {
+
+// A cell matches a `where` value if the text is equal or both read as the same number.
+bool cell_matches(const std::string& cell, const std::string& value) {
+  if (cell == value) return true;
+  char* end_cell = nullptr;
+  char* end_value = nullptr;
+  const double a = std::strtod(cell.c_str(), &end_cell);
+  const double b = std::strtod(value.c_str(), &end_value);
+  return end_cell != cell.c_str() && *end_cell == '\0' && end_value != value.c_str() && *end_value == '\0' && a == b;
+}
+
+}  // namespace
+
 MeasuredData select_curves(const CsvTable& t, const DataSelection& sel) {
   MeasuredData d;
   d.file = t.file;
@@ -80,8 +95,8 @@ MeasuredData select_curves(const CsvTable& t, const DataSelection& sel) {
   const std::size_t cx = t.column(sel.x, sel.key + ".x"), cy = t.column(sel.y, sel.key + ".y");
   std::vector<std::size_t> cc;
   for (const auto& c : sel.conditions) cc.push_back(t.column(c, sel.key + ".conditions"));
-  std::vector<std::pair<std::size_t, std::string>> filters;
-  for (const auto& [col, value] : sel.where) filters.emplace_back(t.column(col, sel.key + ".where." + col), value);
+  std::vector<std::pair<std::size_t, std::vector<std::string>>> filters;
+  for (const auto& [col, values] : sel.where) filters.emplace_back(t.column(col, sel.key + ".where." + col), values);
   const bool sigma_col = !sel.sigma_column.empty();
   const std::size_t cs = sigma_col ? t.column(sel.sigma_column, sel.key + ".sigma") : 0;
   if (!sigma_col && !(sel.sigma_absolute > 0.0 || sel.sigma_relative > 0.0))
@@ -90,7 +105,10 @@ MeasuredData select_curves(const CsvTable& t, const DataSelection& sel) {
 
   std::map<std::vector<double>, std::size_t> index;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (std::any_of(filters.begin(), filters.end(), [&](const auto& f) { return t.rows[r][f.first] != f.second; }))
+    if (std::any_of(filters.begin(), filters.end(), [&](const auto& f) {
+          return std::none_of(f.second.begin(), f.second.end(),
+                              [&](const std::string& v) { return cell_matches(t.rows[r][f.first], v); });
+        }))
       continue;
     const double x = number(t, r, cx);
     if (x < sel.x_min || x > sel.x_max) continue;

@@ -36,7 +36,8 @@ struct MeasuredCurve {
 struct DataSelection {
   std::string x, y;                          ///< column names
   std::vector<std::string> conditions;       ///< condition columns (numeric)
-  std::map<std::string, std::string> where;  ///< keep rows whose column equals the value
+  /// Keep rows whose column equals one of the values (numbers compare as numbers: 5 = 5.0).
+  std::map<std::string, std::vector<std::string>> where;
   std::string sigma_column;                  ///< per-point uncertainty column (optional)
   double sigma_absolute = 0.0;               ///< or an absolute uncertainty
   double sigma_relative = 0.0;               ///< plus a relative one (of |y|)

@@ -200,5 +200,40 @@ TEST(Loop, BindingsOfOneKeyAddUp) {
   std::filesystem::remove_all(dir);
 }
 
+// `where` keeps rows matching any value of a list (5 matches 5.0), and a binding with power -1
+// gives a duration of so many periods: local_damping = 0.5 / f here.
+TEST(Loop, WhereListsAndPowerBindings) {
+  const auto dir = std::filesystem::temp_directory_path() / "ballast_loop_test_power";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream csv(dir / "data.csv");
+    csv << "f,strain,stress\n";
+    for (const double f : {2.0, 5.0, 10.0})
+      for (int k = 1; k <= 5; ++k) csv << f << "," << 0.004 * k << "," << 8.0e5 * k << "\n";
+  }
+  std::ofstream(dir / "loop.yaml")
+      << "scenario: " << scenario_file << "\n"
+      << "data: {file: data.csv, x: strain, y: stress, conditions: [f], where: {f: [2, 5.0]}, sigma: {absolute: 1.0e4}}\n"
+      << "bind: [{condition: f, key: local_damping, scale: 0.5, power: -1}]\n"
+      << "observable: {x: strain, y: stress}\n"
+      << "parameters: [{key: contacts.0.emod, lower: 5.0e7, upper: 1.0e9, log: true}]\n"
+      << "optimizer: {max_evaluations: 3}\n";
+  const LoopConfig config = read_loop_config((dir / "loop.yaml").string());
+  const MeasuredData data = select_curves(read_csv(config.data), config.selection);
+  ASSERT_EQ(data.curves.size(), 2u);
+  EXPECT_EQ(data.curves[0].conditions[0], 2.0);
+  EXPECT_EQ(data.curves[1].conditions[0], 5.0);
+  std::vector<double> seen;
+  const Simulate record = [&](const spec::Scenario& sc, const std::string& run_dir) {
+    seen.push_back(sc.local_damping);
+    return closed_form(sc, run_dir);
+  };
+  (void)run_loop(config, data, record, (dir / "runs").string(), {}, Reducer{});
+  ASSERT_FALSE(seen.empty());
+  for (const double v : seen) EXPECT_TRUE(std::abs(v - 0.25) < 1e-12 || std::abs(v - 0.1) < 1e-12) << v;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ballast::io
