@@ -1,16 +1,16 @@
 # `ballast loop` on Sun et al. (2016): permanent axial strain vs cycles of the reduced cyclic
 # triaxial specimen (cyclic_triaxial.yaml) against the measured curves, one per
-# (sigma3, qmax, f). The choices (sigma, x_range, holdout, candidates) are argued in README.md.
+# (sigma3, qmax, f). The choices (sigma, curves, x_range, holdout, candidates) are argued in
+# README.md. Six of the 23 axial curves: qmax 230 kPa, sigma3 10 / 30 / 60 kPa, f 10 / 40 Hz
+# (the span of both conditions at a run cost the machine can afford many times).
 name: loop_sun2016
 scenario: cyclic_triaxial.yaml
-# 2 s of cycling: 10 cycles at 5 Hz (the lowest frequency), 120 at 60 Hz; 40,000 steps.
-set: [stages.cyclic.duration=2.0]
 data:
   file: ../../../shared/reference/sun2016_ballast_frequency_cyclic_triaxial.csv
   x: N
   y: strain
   conditions: [sigma3_kPa, qmax_kPa, f_Hz]
-  where: {quantity: axial}
+  where: {quantity: axial, qmax_kPa: 230, sigma3_kPa: [10, 30, 60], f_Hz: [10, 40]}
   sigma: {absolute: 0.002}
   x_range: [1, 10]
 bind:
@@ -33,6 +33,8 @@ bind:
   # Frequency in real (mass-scaled) time; the measure block keeps the load minimum of each cycle.
   - {condition: f_Hz, key: stages.cyclic.wall_motion.top.cyclic_frequency}
   - {condition: f_Hz, key: measure.frequency}
+  # Ten cycles at every frequency (the last compared point is cycle 10, at t = 9.75 / f).
+  - {condition: f_Hz, key: stages.cyclic.duration, scale: 10.0, power: -1}
 observable: {x: cycle, y: strain}
 parameters:
   - {key: contacts.0.friction, lower: 0.1, upper: 0.8}
@@ -53,9 +55,8 @@ effects:
           contacts.1.poisson=0.25, "contacts.1.youngs_modulus=[5.0e10, rigid]"]
     parameters: [{key: contacts.0.youngs_modulus, lower: 1.0e9, upper: 1.0e11, log: true}]
 holdout:
-  - {sigma3_kPa: 30, f_Hz: 60}
-  - {sigma3_kPa: 60, qmax_kPa: 370, f_Hz: 40}
-optimizer: {max_evaluations: 12, seed: 1}
+  - {sigma3_kPa: 30, f_Hz: 40}
+optimizer: {max_evaluations: 8, seed: 1}
 recalibrate: 1
 alpha: 0.01
 step_fraction: 0.25

@@ -1,5 +1,5 @@
 // scenarios/triaxial/loop_sun2016.yaml against its scenario and the Sun et al. data: the loop
-// file parses, selects the 23 axial curves, every held-out condition exists, every binding,
+// file parses, selects its six axial curves (qmax 230 kPa; sigma3 10, 30, 60 kPa; f 10, 40 Hz), every held-out condition exists, every binding,
 // parameter and effect key lands in cyclic_triaxial.yaml, and the scenario's own defaults are
 // the bound values at its default condition (sigma3 30 kPa, qmax 230 kPa, f 20 Hz), so the file
 // run alone and the loop's run of that curve are the same specimen.
@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 #include <utility>
@@ -24,7 +25,7 @@ const std::string folder = std::string(BALLAST_SOURCE_DIR) + "/scenarios/triaxia
 std::vector<std::string> bound(const LoopConfig& c, const std::map<std::string, double>& conditions) {
   std::vector<std::pair<std::string, double>> sums;
   for (const auto& b : c.bindings) {
-    const double v = b.offset + b.scale * conditions.at(b.condition);
+    const double v = b.offset + b.scale * std::pow(conditions.at(b.condition), b.power);
     const auto it = std::find_if(sums.begin(), sums.end(), [&](const auto& e) { return e.first == b.key; });
     if (it == sums.end()) sums.emplace_back(b.key, v);
     else it->second += v;
@@ -45,7 +46,8 @@ const spec::WallMotion& motion(const spec::Scenario& s, const std::string& stage
 TEST(Sun2016LoopFile, SelectsTheAxialCurvesAndItsHoldouts) {
   const LoopConfig c = read_loop_config(folder + "loop_sun2016.yaml");
   const MeasuredData d = select_curves(read_csv(c.data), c.selection);
-  EXPECT_EQ(d.curves.size(), 23u);
+  EXPECT_EQ(d.curves.size(), 6u);
+  for (const auto& mc : d.curves) EXPECT_EQ(mc.conditions[1], 230.0) << mc.label;
   for (const auto& match : c.holdout) {
     const bool found = std::any_of(d.curves.begin(), d.curves.end(), [&](const MeasuredCurve& mc) {
       return std::all_of(match.begin(), match.end(), [&](const auto& kv) {
@@ -75,6 +77,12 @@ TEST(Sun2016LoopFile, DefaultsAreTheBoundValuesAtTheDefaultCondition) {
   EXPECT_DOUBLE_EQ(top.cyclic_frequency, 20.0);
   ASSERT_TRUE(plain.measure.has_value());
   EXPECT_DOUBLE_EQ(plain.measure->frequency, 20.0);
+  // Ten cycles at every frequency: the scenario's 0.5 s at 20 Hz is the bound duration there.
+  const auto cyclic = std::find_if(plain.stages.begin(), plain.stages.end(), [](const auto& x) { return x.name == "cyclic"; });
+  const auto cyclic_bound =
+      std::find_if(bound_run.stages.begin(), bound_run.stages.end(), [](const auto& x) { return x.name == "cyclic"; });
+  ASSERT_TRUE(cyclic->duration && cyclic_bound->duration);
+  EXPECT_DOUBLE_EQ(*cyclic->duration, *cyclic_bound->duration);
 }
 
 TEST(Sun2016LoopFile, EveryParameterAndEffectKeyParsesAtItsBounds) {
