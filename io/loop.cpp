@@ -51,6 +51,33 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
   return ys[k - 1] + f * (ys[k] - ys[k - 1]);
 }
 
+}  // namespace
+
+std::string scenario_for(const std::string& path, const std::vector<std::string>& condition_names,
+                         const std::vector<double>& conditions) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::size_t close = path[i] == '{' ? path.find('}', i) : std::string::npos;
+    if (close == std::string::npos) {
+      out += path[i];
+      continue;
+    }
+    const std::string name = path.substr(i + 1, close - i - 1);
+    const auto at = std::find(condition_names.begin(), condition_names.end(), name);
+    if (at == condition_names.end())
+      throw std::invalid_argument("'{" + name + "}' in the scenario path is not one of data.conditions");
+    const double v = conditions[static_cast<std::size_t>(at - condition_names.begin())];
+    char buf[32];
+    if (v == std::round(v) && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(v));
+    else std::snprintf(buf, sizeof buf, "%.10g", v);
+    out += buf;
+    i = close;
+  }
+  return out;
+}
+
+namespace {
+
 /// Evaluates model variants on the measured curves, with a cache of simulations.
 class Evaluator {
  public:
@@ -58,16 +85,12 @@ class Evaluator {
             const Reducer& comm)
       : config_(c), data_(d), simulate_(s), cache_dir_(std::move(cache_dir)), log_(log), comm_(comm) {
     if (!cache_dir_.empty() && comm_.rank() == 0) std::filesystem::create_directories(cache_dir_);
-    // The key covers the scenario's text, so an edited scenario is never answered from the cache.
-    std::ifstream in(config_.scenario);
-    std::stringstream text;
-    text << in.rdbuf();
-    scenario_text_ = text.str();
   }
 
   /// Simulated y at each measured point of curve `k`, for the given overrides (empty on failure).
   std::vector<double> curve(std::size_t k, const std::vector<std::string>& model_overrides) {
     const MeasuredCurve& mc = data_.curves[k];
+    const std::string scenario = scenario_for(config_.scenario, data_.condition_names, mc.conditions);
     std::vector<std::string> ov = config_.overrides;
     // Bindings naming the same key add up (e.g. an axial stress sigma3 + q from two conditions).
     std::vector<std::pair<std::string, double>> bound;
@@ -82,15 +105,18 @@ class Evaluator {
     for (const auto& [key, v] : bound) ov.push_back(key + "=" + format_value(v));
     ov.insert(ov.end(), model_overrides.begin(), model_overrides.end());
     // The files the scenario reads (templates, meshes) belong to the key as much as its text.
-    // A variant the scenario rejects is keyed on its text alone; its run reports the failure.
-    std::string inputs = scenario_text_;
+    // The key covers the scenario's text and the files it reads, so an edited scenario or template
+    // is never answered from the cache. A variant the scenario rejects is keyed on its text alone;
+    // its run reports the failure.
+    const std::string& text = scenario_text(scenario);
+    std::string inputs = text;
     try {
-      inputs = scenario_inputs_text(scenario_text_, load_scenario(config_.scenario, ov));
+      inputs = scenario_inputs_text(text, load_scenario(scenario, ov));
     } catch (const std::exception&) {
     }
     const std::string key = run_hash("ballast loop v1", inputs, ov, comm_.size());
     auto it = cache_.find(key);
-    if (it == cache_.end()) it = cache_.emplace(key, load_or_run(key, ov)).first;
+    if (it == cache_.end()) it = cache_.emplace(key, load_or_run(key, scenario, ov)).first;
     const auto& [xs, ys, ok] = it->second;
     if (!ok) return {};
     std::vector<double> out(mc.x.size());
@@ -110,7 +136,18 @@ class Evaluator {
     bool ok = false;
   };
 
-  Stored load_or_run(const std::string& key, const std::vector<std::string>& overrides) {
+  const std::string& scenario_text(const std::string& path) {
+    auto it = scenario_texts_.find(path);
+    if (it == scenario_texts_.end()) {
+      std::ifstream in(path);
+      std::stringstream text;
+      text << in.rdbuf();
+      it = scenario_texts_.emplace(path, text.str()).first;
+    }
+    return it->second;
+  }
+
+  Stored load_or_run(const std::string& key, const std::string& scenario, const std::vector<std::string>& overrides) {
     const std::string file = cache_dir_.empty() ? "" : cache_dir_ + "/" + key + ".csv";
     Stored s;
     // Every rank must agree, or one would run a (collective) simulation alone. A file written in
@@ -132,7 +169,7 @@ class Evaluator {
     ++simulations_;
     SimulatedRun run;
     try {
-      const spec::Scenario sc = load_scenario(config_.scenario, overrides);
+      const spec::Scenario sc = load_scenario(scenario, overrides);
       run = simulate_(sc, cache_dir_.empty() ? std::string() : cache_dir_ + "/" + key);
     } catch (const std::exception& e) {
       run.ok = false;
@@ -174,7 +211,7 @@ class Evaluator {
   std::string cache_dir_;
   const LoopLog& log_;
   const Reducer& comm_;
-  std::string scenario_text_;
+  std::map<std::string, std::string> scenario_texts_;  ///< per scenario path (placeholders resolved)
   std::map<std::string, Stored> cache_;
   int simulations_ = 0;
 };
@@ -182,7 +219,11 @@ class Evaluator {
 std::vector<std::string> overrides_for(const std::vector<LoopParameter>& ps, const Eigen::VectorXd& v,
                                        const std::vector<std::string>& extra) {
   std::vector<std::string> ov = extra;
-  for (std::size_t j = 0; j < ps.size(); ++j) ov.push_back(ps[j].key + "=" + format_value(v(static_cast<Eigen::Index>(j))));
+  for (std::size_t j = 0; j < ps.size(); ++j) {
+    const double value = v(static_cast<Eigen::Index>(j));
+    ov.push_back(ps[j].key + "=" + format_value(value));
+    for (const auto& [key, ratio] : ps[j].tied) ov.push_back(key + "=" + format_value(ratio * value));
+  }
   return ov;
 }
 

@@ -28,6 +28,8 @@ struct LoopParameter {
   bool log = false;
   std::optional<double> start;
   double off = 0.0;       ///< effects only: the value that switches the effect off
+  /// Keys that move with this one: key = ratio x value (e.g. cohesion with tensile strength).
+  std::vector<std::pair<std::string, double>> tied;
 };
 
 /// A candidate effect: a model extension with its own parameters, documented signature.
@@ -53,10 +55,17 @@ struct LoopObservable {
   double x_scale = 1.0, y_scale = 1.0;     ///< simulation units -> data units
 };
 
+/// `path` with every `{name}` replaced by the value of condition `name` (integers without a
+/// decimal point); throws std::invalid_argument for a name that is not a condition.
+std::string scenario_for(const std::string& path, const std::vector<std::string>& condition_names,
+                         const std::vector<double>& conditions);
+
 /// The whole loop definition (parsed from LOOP.yaml by read_loop_config).
 struct LoopConfig {
   std::string file;
-  std::string scenario;                      ///< template scenario, path resolved
+  /// Template scenario, path resolved; `{name}` in it is replaced by the curve's value of
+  /// condition `name` (one scenario file per condition value, e.g. pls_template{template}.yaml).
+  std::string scenario;
   std::vector<std::string> overrides;        ///< fixed overrides (e.g. a reduced specimen)
   std::string data;                          ///< CSV path, resolved
   DataSelection selection;

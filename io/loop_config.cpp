@@ -30,8 +30,8 @@ std::vector<std::string> read_strings(const MapReader& m, std::string_view key) 
 }
 
 LoopParameter read_parameter(const MapReader& m, bool effect, bool switched = false) {
-  if (effect) m.allow({"key", "lower", "upper", "log", "start", "off"}, "an effect parameter");
-  else m.allow({"key", "lower", "upper", "log", "start"}, "a parameter");
+  if (effect) m.allow({"key", "lower", "upper", "log", "start", "off", "tied"}, "an effect parameter");
+  else m.allow({"key", "lower", "upper", "log", "start", "tied"}, "a parameter");
   LoopParameter p;
   p.key = m.string("key");
   p.lower = m.number("lower", Range::any, "");
@@ -47,6 +47,15 @@ LoopParameter read_parameter(const MapReader& m, bool effect, bool switched = fa
     // A parameter effect is absent at 'off'; a switched-in law (set:) is absent when not switched.
     p.off = m.number("off", Range::any, "");
     if (p.off < p.lower || p.off > p.upper) m.fail("off", "expected the 'off' value inside [lower, upper]");
+  }
+  if (m.has("tied")) {
+    const std::string path = m.path("tied");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("tied"), path, 1);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const MapReader t(m.ctx(), list[i], element(path, i));
+      t.allow({"key", "ratio"}, "a tied key");
+      p.tied.emplace_back(t.string("key"), t.number("ratio", Range::any, ""));
+    }
   }
   return p;
 }
@@ -113,6 +122,11 @@ LoopConfig parse(const Context& ctx, const YAML::Node& root) {
   c.scenario = ctx.resolve_path(top.string("scenario"));
   c.overrides = read_strings(top, "set");
   read_data(top, c);
+  try {
+    (void)scenario_for(c.scenario, c.selection.conditions, std::vector<double>(c.selection.conditions.size(), 0.0));
+  } catch (const std::invalid_argument& e) {
+    top.fail("scenario", e.what());
+  }
   each(top, "bind", 0, [&](const MapReader& m, const YAML::Node&) {
     m.allow({"condition", "key", "scale", "offset", "power"}, "a binding");
     LoopBinding b;

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -197,6 +199,64 @@ TEST(Loop, BindingsOfOneKeyAddUp) {
   EXPECT_GT(first, 0);
   EXPECT_GT(second, 0);
   EXPECT_EQ(first + second, static_cast<int>(seen.size()));
+  std::filesystem::remove_all(dir);
+}
+
+// A `{condition}` in the scenario path picks one scenario file per condition value, and a tied
+// key moves with its parameter (here contacts.1.friction = 1e-9 x contacts.0.emod).
+TEST(Loop, ScenarioPerConditionAndTiedKeys) {
+  const auto dir = std::filesystem::temp_directory_path() / "ballast_loop_test_placeholder";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ifstream in(scenario_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const int k : {1, 2}) {
+    std::string t = text.str();
+    t.replace(t.find("local_damping: 0.7"), 18, k == 1 ? "local_damping: 0.1" : "local_damping: 0.3");
+    std::ofstream(dir / ("column" + std::to_string(k) + ".yaml")) << t;
+  }
+  {
+    std::ofstream csv(dir / "data.csv");
+    csv << "kind,strain,stress\n";
+    for (const int kind : {1, 2})
+      for (int k = 1; k <= 5; ++k) csv << kind << "," << 0.004 * k << "," << 8.0e5 * k << "\n";
+  }
+  std::ofstream(dir / "loop.yaml")
+      << "scenario: column{kind}.yaml\n"
+      << "data: {file: data.csv, x: strain, y: stress, conditions: [kind], sigma: {absolute: 1.0e4}}\n"
+      << "observable: {x: strain, y: stress}\n"
+      << "parameters: [{key: contacts.0.emod, lower: 5.0e7, upper: 1.0e9, log: true,\n"
+      << "              tied: [{key: contacts.1.friction, ratio: 1.0e-9}]}]\n"
+      << "optimizer: {max_evaluations: 3}\n";
+  const LoopConfig config = read_loop_config((dir / "loop.yaml").string());
+  const MeasuredData data = select_curves(read_csv(config.data), config.selection);
+  std::vector<double> damping;
+  int tied_ok = 0, runs = 0;
+  const Simulate record = [&](const spec::Scenario& sc, const std::string& run_dir) {
+    damping.push_back(sc.local_damping);
+    ++runs;
+    tied_ok += std::abs(sc.contacts[1].friction - 1e-9 * *sc.contacts[0].emod) < 1e-12;
+    return closed_form(sc, run_dir);
+  };
+  (void)run_loop(config, data, record, (dir / "runs").string(), {}, Reducer{});
+  ASSERT_GT(runs, 0);
+  EXPECT_EQ(tied_ok, runs);
+  EXPECT_NE(std::find(damping.begin(), damping.end(), 0.1), damping.end());
+  EXPECT_NE(std::find(damping.begin(), damping.end(), 0.3), damping.end());
+  for (const double v : damping) EXPECT_TRUE(v == 0.1 || v == 0.3) << v;
+
+  // A placeholder that names no condition is an error at the scenario key.
+  std::ofstream(dir / "bad.yaml") << "scenario: column{kinds}.yaml\n"
+                                   << "data: {file: data.csv, x: strain, y: stress, conditions: [kind], sigma: {absolute: 1.0e4}}\n"
+                                   << "parameters: [{key: contacts.0.emod, lower: 5.0e7, upper: 1.0e9}]\n";
+  try {
+    (void)read_loop_config((dir / "bad.yaml").string());
+    ADD_FAILURE() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenario"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("kinds"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 
