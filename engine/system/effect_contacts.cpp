@@ -22,6 +22,8 @@ void System::effect_contacts(double dt) {
       const std::size_t j = neighbors_.partner[k];
       const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
       if (law == nullptr) continue;
+      // As in the plain pair loop: spheres of one cluster do not touch each other.
+      if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
       const double ri = p.radius[i];
       const double rj = p.radius[j];
       const Vec3 d = p.x[j] - p.x[i];

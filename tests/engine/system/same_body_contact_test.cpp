@@ -1,6 +1,7 @@
 // A contact law with same_body = false ignores the overlap of two spheres of one body (a cluster's
 // template overlap), for both the direct and the deformability stiffness, while spheres of
-// different bodies or of no body (-1) still repel with kn times the overlap.
+// different bodies or of no body (-1) still repel with kn times the overlap. The same holds on the
+// effect path (a law with rolling resistance, here), which has its own pair loop.
 #include "engine/system/system.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +9,7 @@
 namespace ballast {
 namespace {
 
-double repulsion(BodyId a, BodyId b, bool same_body, bool deformability) {
+double repulsion(BodyId a, BodyId b, bool same_body, bool deformability, bool effect = false) {
   System sys;
   const MaterialIndex mat = sys.laws.add_material("rock", 2500.0);
   LinearContactLaw law;
@@ -19,6 +20,7 @@ double repulsion(BodyId a, BodyId b, bool same_body, bool deformability) {
     law.kn = law.ks = 1e6;
   }
   law.same_body = same_body;
+  if (effect) law.effects.rolling.mu_roll = 0.1;
   sys.laws.set_contact(mat, mat, law);
   sys.settings.dt = 1e-7;
   sys.settings.skin = 1e-3;
@@ -36,6 +38,8 @@ TEST(SameBodyContact, OverlapOfOneBodyCarriesNoForce) {
     EXPECT_NEAR(repulsion(3, 4, false, deform), kn * 1e-3, 1e-9 * kn) << deform;
     EXPECT_NEAR(repulsion(-1, -1, false, deform), kn * 1e-3, 1e-9 * kn) << deform;
     EXPECT_NEAR(repulsion(3, 3, true, deform), kn * 1e-3, 1e-9 * kn) << deform;
+    EXPECT_EQ(repulsion(3, 3, false, deform, true), 0.0) << deform;
+    EXPECT_NEAR(repulsion(3, 4, false, deform, true), kn * 1e-3, 1e-9 * kn) << deform;
   }
 }
 
