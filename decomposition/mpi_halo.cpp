@@ -66,6 +66,8 @@ void put_state(ByteBuffer& b, const BondState& st) {
   b.put(st.fs);
   b.put(st.mt);
   b.put(st.mb);
+  b.put(st.un);
+  b.put(st.up);
 }
 
 BondState get_state(ByteBuffer& b) {
@@ -74,6 +76,8 @@ BondState get_state(ByteBuffer& b) {
   st.fs = b.get<Vec3>();
   st.mt = b.get<double>();
   st.mb = b.get<Vec3>();
+  st.un = b.get<double>();
+  st.up = b.get<double>();
   return st;
 }
 

@@ -248,7 +248,8 @@ spec::Bond read_bond(const MapReader& m, const Names& names) {
   m.allow({"materials", "preset", "gap", "radius_multiplier", "kn", "ks", "emod", "kratio",
            "tensile_strength", "cohesion", "friction_angle_deg", "moment_factor",
            "same_body_only", "psc_rate", "psc_exponent", "psc_threshold", "incremental_contact",
-           "damping_normal", "damping_shear"},
+           "damping_normal", "damping_shear", "yield_stress", "hardening_ratio", "crack_density",
+           "closure_strain"},
           "a bond");
   const spec::BondPreset* preset =
       read_preset(m, &spec::find_bond_preset, spec::bond_preset_names(), "bond");
@@ -284,6 +285,13 @@ spec::Bond read_bond(const MapReader& m, const Names& names) {
   b.incremental_contact = m.boolean_or("incremental_contact", false);
   b.damping_normal = m.number_or("damping_normal", Range::fraction_open, "", 0.0);
   b.damping_shear = m.number_or("damping_shear", Range::fraction_open, "", 0.0);
+  b.yield_stress = m.number_or("yield_stress", Range::non_negative, "Pa", 0.0);
+  b.hardening_ratio = m.number_or("hardening_ratio", Range::fraction, "", 0.0);
+  b.crack_density = m.number_or("crack_density", Range::fraction_open, "", 0.0);
+  b.closure_strain = m.number_or("closure_strain", Range::non_negative, "", 0.0);
+  // The crack-closure law is elastic; plasticity on top of it is not implemented.
+  if (b.yield_stress > 0.0 && b.crack_density > 0.0)
+    m.fail("crack_density", "a bond is either elasto-plastic (yield_stress) or crack-closing (crack_density), not both");
   return b;
 }
 

@@ -71,6 +71,7 @@ void write_bonds(const h5::File& f, const BondStore& bonds) {
     put3(state, st.fs);
     state.push_back(st.mt);
     put3(state, st.mb);
+    state.insert(state.end(), {st.un, st.up});
   }
   f.write<double>("/bonds/section", section, section_columns.size());
   f.write_strings("/bonds/section_columns", section_columns);
@@ -121,10 +122,12 @@ void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds
   const auto shape = f.shape("/bonds/section");
   const std::size_t ns = shape.size() == 2 && shape[1] == section_columns_v1 ? section_columns_v1 : section_columns.size();
   const auto section = f.read<double>("/bonds/section", ns, n);
-  const auto state = f.read<double>("/bonds/state", state_columns.size(), n);
+  const auto state_shape = f.shape("/bonds/state");
+  const std::size_t nt =
+      state_shape.size() == 2 && state_shape[1] == state_columns_v1 ? state_columns_v1 : state_columns.size();
+  const auto state = f.read<double>("/bonds/state", nt, n);
   const auto broken = f.read<std::uint8_t>("/bonds/broken", 0, n);
   const auto body = f.read<std::int64_t>("/bonds/body", 0, n);
-  const std::size_t nt = state_columns.size();
   for (std::size_t k = 0; k < a.size(); ++k) {
     const double* s = &section[k * ns];
     const double* t = &state[k * nt];
@@ -133,6 +136,10 @@ void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds
     st.fs = Vec3(t[1], t[2], t[3]);
     st.mt = t[4];
     st.mb = Vec3(t[5], t[6], t[7]);
+    if (nt > state_columns_v1) {
+      st.un = t[8];
+      st.up = t[9];
+    }
     BondSection sec = BondSection::make(s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
     if (ns > section_columns_v1) {
       sec.overlap0 = s[7];

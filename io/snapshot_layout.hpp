@@ -20,7 +20,10 @@ inline const std::vector<std::string> section_columns = {"radius",  "kn",   "ks"
 /// Section columns of snapshots written before incremental contacts (overlap0, contact_kn = 0).
 inline constexpr std::size_t section_columns_v1 = 7;
 /// Columns of /bonds/state.
-inline const std::vector<std::string> state_columns = {"fn", "fs_x", "fs_y", "fs_z", "mt", "mb_x", "mb_y", "mb_z"};
+inline const std::vector<std::string> state_columns = {"fn",   "fs_x", "fs_y", "fs_z", "mt",
+                                                       "mb_x", "mb_y", "mb_z", "un",   "up"};
+/// State columns of snapshots written before the non-linear bond laws (un, up = 0).
+inline constexpr std::size_t state_columns_v1 = 8;
 /// Columns of /walls/drive.
 inline const std::vector<std::string> drive_columns = {
     "velocity_x", "velocity_y", "velocity_z", "direction_x", "direction_y", "direction_z", "amplitude",

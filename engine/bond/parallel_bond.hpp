@@ -36,6 +36,11 @@ struct ParallelBondLaw {
   bool incremental_contact = false;
   double damping_normal = 0.0;  ///< bond dashpot, fraction of critical (0 = off; bond_effects.cpp)
   double damping_shear = 0.0;   ///< bond dashpot, fraction of critical
+  // Non-linear normal response (engine/bond/nonlinear_bond.hpp); the linear bond when off.
+  double yield_stress = 0.0;     ///< elasto-plastic: axial yield stress, Pa (0 = elastic)
+  double hardening_ratio = 0.0;  ///< post-yield / elastic tangent, [0, 1] (1 = elastic)
+  double crack_density = 0.0;    ///< crack closure: compressive stiffness lost when open, [0, 1)
+  double closure_strain = 0.0;   ///< crack closure: strain scale of the closure, > 0 (0 = off)
 
   [[nodiscard]] double normal_stiffness(double ri, double rj) const {
     return deformability ? emod / (ri + rj) : kn;
@@ -88,6 +93,9 @@ struct BondState {
   Vec3 fs = Vec3::Zero();      ///< shear force on j, N
   double mt = 0.0;             ///< twisting moment on j about n, N m
   Vec3 mb = Vec3::Zero();      ///< bending moment on j, N m
+  // Kept only by the non-linear normal laws (engine/bond/nonlinear_bond.hpp), else zero.
+  double un = 0.0;             ///< normal displacement since installation, tension positive, m
+  double up = 0.0;             ///< plastic part of un, m
 };
 
 /// How a bond failed.
@@ -115,9 +123,11 @@ inline void rotate_into_plane(Vec3& v, const Vec3& n) {
 /// relative angular velocity `w_rel` (both of j minus i), then checks strength:
 ///   sigma = fn/A + beta |Mb| rbar / I,  tau = |Fs|/A + beta |Mt| rbar / J,
 /// tension failure if sigma >= sigma_c, else shear failure if tau >= c - (fn/A) tan(phi).
-[[gnu::always_inline]] inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n,
-                                                                const Vec3& v_rel, const Vec3& w_rel,
-                                                                double dt, BondState& st) {
+/// `normal(fn, vn, dt, st)` returns the new normal force (the linear bond: fn + kbar A vn dt).
+template <class NormalUpdate>
+[[gnu::always_inline]] inline BondResult evaluate_parallel_bond_with(const BondSection& s, const Vec3& n,
+                                                                     const Vec3& v_rel, const Vec3& w_rel, double dt,
+                                                                     BondState& st, NormalUpdate&& normal) {
   rotate_into_plane(st.fs, n);
   rotate_into_plane(st.mb, n);
 
@@ -126,7 +136,7 @@ inline void rotate_into_plane(Vec3& v, const Vec3& n) {
   const double wn = w_rel.dot(n);
   const Vec3 wb = w_rel - wn * n;
 
-  st.fn += s.kn_area * vn * dt;  // separating (vn > 0) builds tension
+  st.fn = normal(st.fn, vn, dt, st);  // separating (vn > 0) builds tension
   st.fs -= (s.ks_area * dt) * vt;
   st.mt -= s.ks_polar * wn * dt;
   st.mb -= (s.kn_inertia * dt) * wb;
@@ -143,6 +153,14 @@ inline void rotate_into_plane(Vec3& v, const Vec3& n) {
     out.failure = BondFailure::shear;
   }
   return out;
+}
+
+/// The linear parallel bond: evaluate_parallel_bond_with() with the linear normal increment.
+[[gnu::always_inline]] inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n,
+                                                                const Vec3& v_rel, const Vec3& w_rel,
+                                                                double dt, BondState& st) {
+  return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st,
+                                     [&s](double fn, double vn, double h, BondState&) { return fn + s.kn_area * vn * h; });
 }
 
 /// Strain energy stored in a bond, J.

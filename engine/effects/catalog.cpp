@@ -98,29 +98,37 @@ std::vector<Effect> build_catalog() {
 
   out.push_back(Effect{
       "nonlinear_bond",
-      "Non-linear parallel bond for polymers such as HDPE: bond normal stiffness a function of bond strain "
-      "(softening towards yield) or elasto-plastic with a yield stress and plastic strain, after the "
-      "non-linear bonded models of e.g. Ma & Huang (2018) for ductile materials.",
+      "Elasto-plastic parallel bond for ductile materials such as the HDPE of geocells: the bond's axial "
+      "force yields at yield_stress times the bond area and hardens with a post-yield tangent "
+      "hardening_ratio times the elastic one (1D plasticity with linear kinematic hardening, Simo & Hughes "
+      "1998), unloads elastically and keeps a plastic normal displacement (a permanent set); it still "
+      "breaks when sigma reaches sigma_c. Shear, twist and bending stay elastic. Seed 002: the geocell's "
+      "laboratory curves harden and soften non-linearly where the linear bond is straight.",
       {},
-      {{"bonds.{bond}.yield_stress", 0.0, 1e8, 0.0, "Pa", false, "bond yield stress (0 = elastic)"},
-       {"bonds.{bond}.hardening_ratio", 0.0, 1.0, 1.0, "", false, "post-yield / elastic stiffness"}},
+      {{"bonds.{bond}.yield_stress", 1e4, 1e8, 0.0, "Pa", true, "axial yield stress of the bond (0 = elastic)"},
+       {"bonds.{bond}.hardening_ratio", 0.0, 0.95, 1.0, "", false,
+        "post-yield / elastic tangent (0 = perfectly plastic, 1 = elastic)"}},
       "Softening before peak and a curved force-strain response where the linear bond is straight up to "
-      "brittle failure; permanent set after unloading.",
-      {"softening_before_peak", "nonlinear_before_peak", "permanent_set"},
-      false});
+      "brittle failure, the same at every loading rate; permanent set after unloading.",
+      {"softening_before_peak", "nonlinear_before_peak", "permanent_set", "grows_after_yield"},
+      true});
 
   out.push_back(Effect{
       "crack_closure",
-      "Crack-closure stiffening: a fraction of the bonds installed as initially open micro-cracks that "
-      "carry compression only once closed (a closure gap), after the initial concave stress-strain "
-      "response of rock in compression (Walsh 1965; Potyondy & Cundall 2004).",
+      "Crack-closure stiffening: open micro-cracks lower the bond's compressive stiffness to "
+      "kbar (1 - d0 exp(-eps / eps_c)) at compressive bond strain eps (L = R1 + R2), the mean-field form "
+      "of a fraction d0 of the stiffness held by cracks whose closure strains spread exponentially with mean "
+      "eps_c (Walsh 1965, J. Geophys. Res. 70; the initial concave stress-strain curve of rock in "
+      "compression). Non-linear elastic, the linear bond in tension. Seed 002: the lab UCS curve of the "
+      "ballast rock hardens slightly from micro-crack closure, which the linear bond cannot reproduce.",
       {},
-      {{"bonds.{bond}.open_fraction", 0.0, 0.5, 0.0, "", false, "fraction of bonds installed open"},
-       {"bonds.{bond}.closure_strain", 0.0, 0.01, 0.0, "", false, "strain at which an open crack closes"}},
+      {{"bonds.{bond}.crack_density", 0.0, 0.9, 0.0, "", false, "d0, compressive stiffness fraction lost when open"},
+       {"bonds.{bond}.closure_strain", 1e-5, 1e-2, 0.0, "", true, "eps_c, strain scale of closure"}},
       "Stiffness rising with strain at the start of compression (concave-up stress-strain curve) and a "
-      "lower initial modulus; the residual is concentrated at small strain.",
+      "lower initial modulus, the tangent reaching the linear model's once the cracks are closed; nothing "
+      "in tension; the residual is concentrated at small strain.",
       {"stiffening_with_strain", "initial_modulus_mismatch", "residual_at_small_strain"},
-      false});
+      true});
   return out;
 }
 

@@ -113,6 +113,10 @@ ParallelBondLaw make_bond_law(const spec::Bond& b, const std::string& key) {
   law.incremental_contact = b.incremental_contact;
   law.damping_normal = b.damping_normal;
   law.damping_shear = b.damping_shear;
+  law.yield_stress = b.yield_stress;
+  law.hardening_ratio = b.hardening_ratio;
+  law.crack_density = b.crack_density;
+  law.closure_strain = b.closure_strain;
   return law;
 }
 

@@ -76,6 +76,11 @@ struct Bond {
   bool incremental_contact = false;  ///< contact overlap counted from installation (PFC lin_mode 1)
   double damping_normal = 0.0;  ///< viscous bond: normal dashpot, fraction of critical
   double damping_shear = 0.0;   ///< viscous bond: shear dashpot, fraction of critical
+  // Non-linear normal response (engine/bond/nonlinear_bond.hpp); all zero: the linear bond.
+  double yield_stress = 0.0;     ///< elasto-plastic bond: axial yield stress, Pa (0 = elastic)
+  double hardening_ratio = 0.0;  ///< post-yield / elastic tangent (0 = perfectly plastic, 1 = elastic)
+  double crack_density = 0.0;    ///< crack closure: compressive stiffness fraction lost when open
+  double closure_strain = 0.0;   ///< crack closure: strain scale of closure (0 = closed)
 };
 
 /// Fixity and initial motion applied to the spheres of a source.

@@ -1,5 +1,7 @@
-// Effects on installed parallel bonds: stress corrosion (engine/bond/stress_corrosion.hpp) and
-// bond dashpots (viscous bond). Called from compute_bonds() only when some bond law uses them.
+// Effects on installed parallel bonds: stress corrosion (engine/bond/stress_corrosion.hpp), bond
+// dashpots (viscous bond) and the non-linear normal laws (engine/bond/nonlinear_bond.hpp). Called
+// from compute_bonds() only when some bond law uses them.
+#include "engine/bond/nonlinear_bond.hpp"
 #include "engine/bond/stress_corrosion.hpp"
 #include "engine/system/system.hpp"
 
@@ -39,6 +41,28 @@ Vec3 System::bond_dashpot(std::size_t k, const Vec3& n, const Vec3& v_rel, doubl
   const Vec3 f = -cn * vn * n - cs * vt;
   energy.dashpot -= f.dot(v_rel) * dt;
   return f;
+}
+
+BondResult System::evaluate_bond_law(std::size_t k, const Vec3& n, const Vec3& v_rel, const Vec3& w_rel,
+                                     double dt) {
+  const auto i = static_cast<std::size_t>(bonds.ia[k]);
+  const auto j = static_cast<std::size_t>(bonds.ib[k]);
+  const BondSection& s = bonds.section[k];
+  BondState& st = bonds.state[k];
+  const ParallelBondLaw* law = laws.bond(particles.material[i], particles.material[j]);
+  const NonlinearBondParams nl = law != nullptr ? NonlinearBondParams::of(*law) : NonlinearBondParams{};
+  if (nl.plastic()) {
+    return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, [&](double fn, double vn, double h, BondState& b) {
+      return plastic_normal_force(nl, s, fn, vn, h, b);
+    });
+  }
+  if (nl.cracked()) {
+    const double length = particles.radius[i] + particles.radius[j];
+    return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, [&](double fn, double vn, double h, BondState& b) {
+      return crack_closure_normal_force(nl, s, length, fn, vn, h, b);
+    });
+  }
+  return evaluate_parallel_bond(s, n, v_rel, w_rel, dt, st);
 }
 
 }  // namespace ballast

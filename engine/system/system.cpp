@@ -1,4 +1,5 @@
 #include "engine/system/system.hpp"
+#include "engine/bond/nonlinear_bond.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -610,6 +611,8 @@ void System::compute_bonds(double dt) {
   const bool viscous = std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(), [](const ParallelBondLaw& l) {
     return l.damping_normal > 0.0 || l.damping_shear > 0.0;
   });
+  const bool nonlinear = std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(),
+                                     [](const ParallelBondLaw& l) { return NonlinearBondParams::of(l).on(); });
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     const double overlap0 = bonds.section[k].overlap0;
     if (bonds.broken[k] && overlap0 <= 0.0) continue;
@@ -632,7 +635,8 @@ void System::compute_bonds(double dt) {
     const Vec3 arm_j = arm_i - d;
     const Vec3 v_rel = (p.v[j] + p.w[j].cross(arm_j)) - (p.v[i] + p.w[i].cross(arm_i));
     const Vec3 w_rel = p.w[j] - p.w[i];
-    const BondResult res = evaluate_parallel_bond(bonds.section[k], nrm, v_rel, w_rel, dt, bonds.state[k]);
+    const BondResult res = nonlinear ? evaluate_bond_law(k, nrm, v_rel, w_rel, dt)
+                                     : evaluate_parallel_bond(bonds.section[k], nrm, v_rel, w_rel, dt, bonds.state[k]);
     if (res.failure != BondFailure::none) {
       BreakEvent e;
       e.time = time + dt;

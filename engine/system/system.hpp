@@ -238,6 +238,10 @@ class System {
   void corrode_bond(std::size_t k, double sigma, double dt);
   /// Dashpot force on j of bond k (viscous bond, bond_effects.cpp); books its dissipation.
   [[nodiscard]] Vec3 bond_dashpot(std::size_t k, const Vec3& n, const Vec3& v_rel, double dt);
+  /// Bond k's update under its own law: the non-linear normal response when that law has one
+  /// (nonlinear_bond.hpp), else the linear bond (bond_effects.cpp).
+  [[nodiscard]] BondResult evaluate_bond_law(std::size_t k, const Vec3& n, const Vec3& v_rel, const Vec3& w_rel,
+                                             double dt);
   void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
   /// Sums the unbalanced force, applies local damping and the second half kick in one pass.

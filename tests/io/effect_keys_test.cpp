@@ -1,6 +1,7 @@
 // The effect catalogue (engine/effects/catalog.hpp) against the YAML schema: every override key
 // template of every implemented effect, at both bounds and at its 'off' value, parses and lands
 // in the spec; the effect keys' validation errors name the key.
+#include "engine/bond/nonlinear_bond.hpp"
 #include "engine/effects/catalog.hpp"
 #include "engine/scenario/builder.hpp"
 #include "io/input_error.hpp"
@@ -39,11 +40,11 @@ std::string fill(const std::string& key) {
   return key;
 }
 
-// Whether the effect of `key` is on in the built law (contact effects or bond corrosion).
+// Whether the effect of `key` is on in the built law (contact effects or a bond effect).
 bool effect_on(const System& sys, const std::string& key) {
   if (key.rfind("bonds.", 0) == 0) {
     const ParallelBondLaw& b = sys.laws.bond_laws.at(0);
-    return b.psc_rate > 0.0 || b.damping_normal > 0.0 || b.damping_shear > 0.0;
+    return b.psc_rate > 0.0 || b.damping_normal > 0.0 || b.damping_shear > 0.0 || NonlinearBondParams::of(b).on();
   }
   return sys.laws.contact_laws.at(0).effects.any();
 }
@@ -71,7 +72,8 @@ TEST(EffectKeys, EveryImplementedCatalogueKeyParsesAtItsBoundsAndBuilds) {
         ASSERT_NO_THROW(sc = parse_scenario(base, "effects.yaml", set));
         System sys;
         ASSERT_NO_THROW(build_system(sc, sys));
-        EXPECT_TRUE(effect_on(sys, p.key) || (v == 0.0 && p.key.find("psc_rate") != std::string::npos));
+        // A bound that is the parameter's 'off' value (psc_rate 0, crack_density 0) switches it off.
+        EXPECT_TRUE(effect_on(sys, p.key) || v == p.off);
         ++checked;
       }
     }
@@ -83,7 +85,7 @@ TEST(EffectKeys, EveryImplementedCatalogueKeyParsesAtItsBoundsAndBuilds) {
     build_system(parse_scenario(base, "effects.yaml", off), sys);
     EXPECT_FALSE(effect_on(sys, effect.parameters.at(0).key)) << effect.name;
   }
-  EXPECT_GE(checked, 12);
+  EXPECT_GE(checked, 16);
 }
 
 TEST(EffectKeys, ValuesReachTheLaw) {

@@ -107,6 +107,13 @@ void expect_found(const LoopResult& r, const std::string& effect) {
   for (const auto& m : r.candidates)
     std::printf("  model %s chi2 %.4g (n %d)\n", m.name.c_str(), m.chi2_train, m.n_train);
   std::printf("  base chi2 %.4g (n %d), simulations %d\n", r.base.chi2_train, r.base.n_train, r.simulations);
+  if (r.chosen >= 0)
+    for (std::size_t j = 0; j < r.chosen_model().parameters.size(); ++j)
+      std::printf("  fitted %s = %.4g +- %.2g\n", r.chosen_model().parameters[j].key.c_str(),
+                  r.chosen_model().values(static_cast<Eigen::Index>(j)),
+                  r.chosen_model().standard_error.size() > static_cast<Eigen::Index>(j)
+                      ? r.chosen_model().standard_error(static_cast<Eigen::Index>(j))
+                      : 0.0);
   EXPECT_TRUE(r.base.train_diagnosis.structured);
   ASSERT_FALSE(r.ranking.empty());
   EXPECT_EQ(r.ranking[0].name, effect);
@@ -118,6 +125,18 @@ void expect_found(const LoopResult& r, const std::string& effect) {
   EXPECT_LT(m.chi2_train, dof + 2.6 * std::sqrt(2.0 * dof));
   EXPECT_GT(r.base.chi2_train, 3.0 * dof);
   EXPECT_FALSE(m.train_diagnosis.structured);
+}
+
+/// Checks the chosen model's value of `key` is within `tolerance` (relative) of the truth.
+void expect_fitted(const LoopResult& r, const std::string& key, double truth, double tolerance) {
+  ASSERT_GE(r.chosen, 0);
+  const LoopModel& m = r.chosen_model();
+  for (std::size_t j = 0; j < m.parameters.size(); ++j)
+    if (m.parameters[j].key == key) {
+      EXPECT_NEAR(m.values(static_cast<Eigen::Index>(j)) / truth, 1.0, tolerance) << key;
+      return;
+    }
+  ADD_FAILURE() << key << " is not a parameter of the chosen model";
 }
 
 // The bonded pair pulled at two rates over the same strain (the duration bound with the rate).
@@ -152,6 +171,72 @@ TEST(LoopEffects, NamesUndeclaredBondStressCorrosion) {
   const LoopResult r = run_case("psc", data_dir + "bonded_pair.yaml", rate_conditions, rate_curves,
                                 {"bonds.0.emod=2.0e8", "bonds.0.psc_rate=0.3"}, rate_loop);
   expect_found(r, "bond_stress_corrosion");
+}
+
+// The bonded pair pulled at the same two rates past the yield of an elasto-plastic bond: the
+// kink is the same at both rates, where a dashpot adds an offset growing with the rate and
+// stress corrosion softens more at the slower rate. Yield 0 switches the bond law off; the
+// hardening ratio only acts once the bond yields, so its own signature column is empty.
+const std::string plastic_loop =
+    "bind:\n"
+    "  - {condition: rate, key: stages.pull.group_motion.high.velocity.2}\n"
+    "  - {condition: duration, key: stages.pull.duration}\n"
+    "parameters:\n"
+    "  - {key: bonds.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
+    "effects:\n"
+    "  - name: nonlinear_bond\n"
+    "    signature: a kink to a lower slope at the same stress at every rate\n"
+    "    parameters: [{key: bonds.0.yield_stress, lower: 0, upper: 4.0e6, off: 0},\n"
+    "                 {key: bonds.0.hardening_ratio, lower: 0, upper: 1, off: 0}]\n"
+    "  - name: bond_stress_corrosion\n"
+    "    signature: softer at the lower rate (longer under stress), softening with strain\n"
+    "    parameters: [{key: bonds.0.psc_rate, lower: 0, upper: 1.0, off: 0}]\n"
+    "  - name: viscous_bond\n"
+    "    signature: stiffer at the higher rate, an offset proportional to the rate\n"
+    "    parameters: [{key: bonds.0.damping_normal, lower: 0, upper: 0.9, off: 0}]\n";
+
+TEST(LoopEffects, NamesUndeclaredNonlinearBond) {
+  const LoopResult r = run_case("plastic", data_dir + "bonded_pair.yaml", rate_conditions, rate_curves,
+                                {"bonds.0.emod=2.0e8", "bonds.0.yield_stress=8.0e5", "bonds.0.hardening_ratio=0.3"},
+                                plastic_loop);
+  expect_found(r, "nonlinear_bond");
+  expect_fitted(r, "bonds.0.yield_stress", 8.0e5, 0.1);
+  expect_fitted(r, "bonds.0.hardening_ratio", 0.3, 0.15);
+}
+
+// The bonded pair pushed together at two rates: initially open cracks soften the bond at small
+// compressive strain and close by 5 eps_c, a concave-up curve the same at both rates. Hertz
+// contacts also stiffen with strain, but without bound (as d^1/2). crack_density 0 switches the
+// law off; closure_strain's 'off' is only the reference value crack_density's signature is
+// taken at (the geometric mean of its range).
+const std::vector<DataCurve> push_curves = {
+    {{0.08, 2.5e-4}, {"stages.push.group_motion.high.velocity.2=-0.08", "stages.push.duration=2.5e-4"}},
+    {{0.32, 6.25e-5}, {"stages.push.group_motion.high.velocity.2=-0.32", "stages.push.duration=6.25e-5"}}};
+
+TEST(LoopEffects, NamesUndeclaredCrackClosure) {
+  const LoopResult r = run_case(
+      "crack", data_dir + "bonded_pair_compression.yaml", rate_conditions, push_curves,
+      {"bonds.0.emod=2.0e8", "bonds.0.crack_density=0.5", "bonds.0.closure_strain=2.0e-3"},
+      "bind:\n"
+      "  - {condition: rate, key: stages.push.group_motion.high.velocity.2, scale: -1}\n"
+      "  - {condition: duration, key: stages.push.duration}\n"
+      "parameters:\n"
+      "  - {key: bonds.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
+      "effects:\n"
+      "  - name: crack_closure\n"
+      "    signature: softer at small strain, the slope rising to a limit, the same at every rate\n"
+      "    parameters: [{key: bonds.0.crack_density, lower: 0, upper: 0.9, off: 0},\n"
+      "                 {key: bonds.0.closure_strain, lower: 1.0e-4, upper: 1.0e-2, off: 1.0e-3, log: true}]\n"
+      "  - name: hertz_mindlin\n"
+      "    signature: stiffening with overlap\n"
+      "    set: [contacts.0.model=hertz_mindlin, contacts.0.poisson=0.25]\n"
+      "    parameters: [{key: contacts.0.youngs_modulus, lower: 1.0e8, upper: 1.0e11, log: true}]\n"
+      "  - name: viscous_bond\n"
+      "    signature: stiffer at the higher rate, an offset proportional to the rate\n"
+      "    parameters: [{key: bonds.0.damping_normal, lower: 0, upper: 0.9, off: 0}]\n");
+  expect_found(r, "crack_closure");
+  expect_fitted(r, "bonds.0.crack_density", 0.5, 0.15);
+  expect_fitted(r, "bonds.0.closure_strain", 2.0e-3, 0.25);
 }
 
 // The leaning column and the same two spheres stacked straight, rotation held: the straight one

@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <fstream>
@@ -34,9 +36,12 @@ class SnapshotTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   /// Runs the tiny scenario for `steps` squeeze steps with snapshots every `every` steps.
-  spec::Scenario run(std::int64_t steps, std::int64_t every, bool overwrite = false) {
-    spec::Scenario sc = load_scenario(tiny, {"stages.1.steps=" + std::to_string(steps),
-                                             "output.snapshot_every=" + std::to_string(every)});
+  spec::Scenario run(std::int64_t steps, std::int64_t every, bool overwrite = false,
+                     const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> overrides = {"stages.1.steps=" + std::to_string(steps),
+                                          "output.snapshot_every=" + std::to_string(every)};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    spec::Scenario sc = load_scenario(tiny, overrides);
     System system;
     build_system(sc, system);
     ScenarioRunner runner(sc, system);
@@ -206,6 +211,44 @@ TEST_F(SnapshotTest, RestartContinuesBitIdentically) {
   for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
   EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
   EXPECT_GT(system.bonds.broken_total(), 0U);
+}
+
+TEST_F(SnapshotTest, RestartKeepsTheNonlinearBondState) {
+  // The plastic displacement (elasto-plastic bond) and the normal displacement (crack closure)
+  // of every bond go into the snapshot: without them the restarted bonds would answer with the
+  // virgin law and the run would part from the uninterrupted one.
+  for (const std::vector<std::string>& law : {std::vector<std::string>{"bonds.0.yield_stress=2.0e5", "bonds.0.hardening_ratio=0.3"},
+                                              std::vector<std::string>{"bonds.0.crack_density=0.6", "bonds.0.closure_strain=1.0e-3"}}) {
+    SCOPED_TRACE(law.front());
+    const spec::Scenario sc = run(200, 100, true, law);
+    const auto reference = final_;
+    System system;
+    build_system(sc, system);
+    RestoredState state;
+    ResumePoint at;
+    read_restart(snapshot_step_dir(dir_, 100), 0, 1, sc, state, at);
+    double plastic = 0.0, normal = 0.0;
+    for (const BondState& st : state.bonds.state) {
+      plastic = std::max(plastic, std::abs(st.up));
+      normal = std::max(normal, std::abs(st.un));
+    }
+    EXPECT_GT(normal, 0.0);  // the snapshot carries the state (else the check below is empty)
+    if (law.front().find("yield") != std::string::npos) {
+      EXPECT_GT(plastic, 0.0);
+    }
+    system.restore(state);
+    ScenarioRunner runner(sc, system);
+    SnapshotWriter writer(sc, dir_ / "restart", true, true);
+    ObserverFanOut fan;
+    fan.add(writer);
+    runner.resume(fan, at);
+    EXPECT_EQ(system.step, final_step_);
+    const auto restarted = by_id(system.particles);
+    ASSERT_EQ(restarted.size(), reference.size());
+    std::size_t differ = 0;
+    for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
+    EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
+  }
 }
 
 TEST_F(SnapshotTest, RestartOnAnotherRankCountTakesTheWholeModelAndRefusesOtherScenarios) {
