@@ -127,13 +127,17 @@ void expect_found(const LoopResult& r, const std::string& effect) {
   EXPECT_FALSE(m.train_diagnosis.structured);
 }
 
-/// Checks the chosen model's value of `key` is within `tolerance` (relative) of the truth.
+/// Checks the chosen model's value of `key` is within three of its standard errors and within
+/// `tolerance` (relative) of the truth.
 void expect_fitted(const LoopResult& r, const std::string& key, double truth, double tolerance) {
   ASSERT_GE(r.chosen, 0);
   const LoopModel& m = r.chosen_model();
   for (std::size_t j = 0; j < m.parameters.size(); ++j)
     if (m.parameters[j].key == key) {
-      EXPECT_NEAR(m.values(static_cast<Eigen::Index>(j)) / truth, 1.0, tolerance) << key;
+      const auto i = static_cast<Eigen::Index>(j);
+      EXPECT_NEAR(m.values(i) / truth, 1.0, tolerance) << key;
+      ASSERT_GT(m.standard_error.size(), i);
+      EXPECT_LT(std::abs(m.values(i) - truth), 3.0 * m.standard_error(i)) << key;
       return;
     }
   ADD_FAILURE() << key << " is not a parameter of the chosen model";
@@ -204,39 +208,36 @@ TEST(LoopEffects, NamesUndeclaredNonlinearBond) {
   expect_fitted(r, "bonds.0.hardening_ratio", 0.3, 0.15);
 }
 
-// The bonded pair pushed together at two rates: initially open cracks soften the bond at small
-// compressive strain and close by 5 eps_c, a concave-up curve the same at both rates. Hertz
-// contacts also stiffen with strain, but without bound (as d^1/2). crack_density 0 switches the
-// law off; closure_strain's 'off' is only the reference value crack_density's signature is
-// taken at (the geometric mean of its range).
-const std::vector<DataCurve> push_curves = {
-    {{0.08, 2.5e-4}, {"stages.push.group_motion.high.velocity.2=-0.08", "stages.push.duration=2.5e-4"}},
-    {{0.32, 6.25e-5}, {"stages.push.group_motion.high.velocity.2=-0.32", "stages.push.duration=6.25e-5"}}};
-
+// The bonded pair pushed together by 30 um from touching and from a 10 um gap: initially open
+// cracks soften the bond at small compressive strain and close by a few eps_c, so both curves
+// are concave up from the start, where a Hertz contact stiffens only from touching (halfway
+// along the gapped curve). crack_density 0 switches the law off; closure_strain's 'off' is only
+// the reference value crack_density's signature is taken at (the geometric mean of its range).
 TEST(LoopEffects, NamesUndeclaredCrackClosure) {
+  const std::vector<DataCurve> curves = {{{0.0}, {"particles.0.spheres.1.position.2=0.003"}},
+                                         {{1.0e-5}, {"particles.0.spheres.1.position.2=0.00301"}}};
   const LoopResult r = run_case(
-      "crack", data_dir + "bonded_pair_compression.yaml", rate_conditions, push_curves,
-      {"bonds.0.emod=2.0e8", "bonds.0.crack_density=0.5", "bonds.0.closure_strain=2.0e-3"},
-      "bind:\n"
-      "  - {condition: rate, key: stages.push.group_motion.high.velocity.2, scale: -1}\n"
-      "  - {condition: duration, key: stages.push.duration}\n"
+      "crack", data_dir + "bonded_pair_compression.yaml", {"gap"}, curves,
+      {"bonds.0.emod=2.0e8", "bonds.0.crack_density=0.6", "bonds.0.closure_strain=2.0e-3"},
+      "bind: [{condition: gap, key: particles.0.spheres.1.position.2, offset: 0.003}]\n"
       "parameters:\n"
       "  - {key: bonds.0.emod, lower: 1.0e7, upper: 1.0e9, log: true}\n"
       "effects:\n"
       "  - name: crack_closure\n"
-      "    signature: softer at small strain, the slope rising to a limit, the same at every rate\n"
+      "    signature: softer at small bond strain, the slope rising to a limit\n"
       "    parameters: [{key: bonds.0.crack_density, lower: 0, upper: 0.9, off: 0},\n"
       "                 {key: bonds.0.closure_strain, lower: 1.0e-4, upper: 1.0e-2, off: 1.0e-3, log: true}]\n"
       "  - name: hertz_mindlin\n"
       "    signature: stiffening with overlap\n"
       "    set: [contacts.0.model=hertz_mindlin, contacts.0.poisson=0.25]\n"
       "    parameters: [{key: contacts.0.youngs_modulus, lower: 1.0e8, upper: 1.0e11, log: true}]\n"
-      "  - name: viscous_bond\n"
-      "    signature: stiffer at the higher rate, an offset proportional to the rate\n"
-      "    parameters: [{key: bonds.0.damping_normal, lower: 0, upper: 0.9, off: 0}]\n");
+      "  - name: nonlinear_bond\n"
+      "    signature: a kink to a lower slope\n"
+      "    parameters: [{key: bonds.0.yield_stress, lower: 0, upper: 4.0e6, off: 0},\n"
+      "                 {key: bonds.0.hardening_ratio, lower: 0, upper: 1, off: 0}]\n");
   expect_found(r, "crack_closure");
-  expect_fitted(r, "bonds.0.crack_density", 0.5, 0.15);
-  expect_fitted(r, "bonds.0.closure_strain", 2.0e-3, 0.25);
+  expect_fitted(r, "bonds.0.crack_density", 0.6, 0.2);
+  expect_fitted(r, "bonds.0.closure_strain", 2.0e-3, 0.5);
 }
 
 // The leaning column and the same two spheres stacked straight, rotation held: the straight one

@@ -1,8 +1,9 @@
 # The two bonded spheres of bonded_pair.yaml pushed together (both held kinematically, the bottom
-# one fixed, the top one moving down): the measured force is the bond's plus the linear contact's,
-# so a bond stiffness that changes with compressive strain (crack closure) shows directly
-# (tests/io/loop_effects_slow_test.cpp). The push rate and its duration are bound by the loop to
-# the data's conditions.
+# one fixed, the top one moving down): the measured force is the bond's plus, once the spheres
+# touch, the contact's, so a bond stiffness that changes with compressive strain (crack closure)
+# and a contact stiffness that changes with overlap (Hertz) show apart
+# (tests/io/loop_effects_slow_test.cpp). The loop binds the initial gap between the spheres (the
+# upper sphere's height); bonds install across gaps up to 20 um.
 name: bonded_pair_compression
 domain: {lo: [-0.01, -0.01, -0.01], hi: [0.01, 0.01, 0.01]}
 local_damping: 0.0
@@ -12,7 +13,7 @@ materials:
 contacts:
   - {materials: [rock, rock], emod: 1.0e8, friction: 0.5}
 bonds:
-  - {materials: [rock, rock], gap: 1.0e-6, emod: 1.0e8, kratio: 1.0, tensile_strength: 5.0e6,
+  - {materials: [rock, rock], gap: 2.0e-5, emod: 1.0e8, kratio: 1.0, tensile_strength: 5.0e6,
      cohesion: 1.0e8, friction_angle_deg: 30, same_body_only: false}
 particles:
   - type: explicit
@@ -31,9 +32,9 @@ stages:
       low: {type: fixed}
       high: {type: fixed}
   - name: push
-    duration: 5.0e-4
+    duration: 3.75e-4
     group_motion:
-      high: {type: velocity, velocity: [0, 0, -0.04]}
+      high: {type: velocity, velocity: [0, 0, -0.08]}
 measure:
   test: compression
   stage: push
