@@ -102,8 +102,9 @@ std::vector<Effect> build_catalog() {
       "force yields at yield_stress times the bond area and hardens with a post-yield tangent "
       "hardening_ratio times the elastic one (1D plasticity with linear kinematic hardening, Simo & Hughes "
       "1998), unloads elastically and keeps a plastic normal displacement (a permanent set); it still "
-      "breaks when sigma reaches sigma_c. Shear, twist and bending stay elastic. Seed 002: the geocell's "
-      "laboratory curves harden and soften non-linearly where the linear bond is straight.",
+      "breaks when sigma reaches sigma_c. Shear, twist and bending stay elastic. Seed 002 (Sec. 6) names a "
+      "user-defined non-linear parallel bond as the way to close the gap between simulated and laboratory "
+      "calibration curves of the geocell.",
       {},
       {{"bonds.{bond}.yield_stress", 1e4, 1e8, 0.0, "Pa", true, "axial yield stress of the bond (0 = elastic)"},
        {"bonds.{bond}.hardening_ratio", 0.0, 0.95, 1.0, "", false,
@@ -119,8 +120,9 @@ std::vector<Effect> build_catalog() {
       "kbar (1 - d0 exp(-eps / eps_c)) at compressive bond strain eps (L = R1 + R2), the mean-field form "
       "of a fraction d0 of the stiffness held by cracks whose closure strains spread exponentially with mean "
       "eps_c (Walsh 1965, J. Geophys. Res. 70; the initial concave stress-strain curve of rock in "
-      "compression). Non-linear elastic, the linear bond in tension. Seed 002: the lab UCS curve of the "
-      "ballast rock hardens slightly from micro-crack closure, which the linear bond cannot reproduce.",
+      "compression). Non-linear elastic, the linear bond in tension. Seed 002 (UCS calibration, Fig. 7b): "
+      "the laboratory curve of the ballast rock shows a slight strain hardening, attributed to closing "
+      "micro-cracks, that the linear-bond simulation does not reproduce.",
       {},
       {{"bonds.{bond}.crack_density", 0.0, 0.9, 0.0, "", false, "d0, compressive stiffness fraction lost when open"},
        {"bonds.{bond}.closure_strain", 1e-5, 1e-2, 0.0, "", true, "eps_c, strain scale of closure"}},

@@ -108,11 +108,34 @@ TEST(EffectKeys, ValuesReachTheLaw) {
   EXPECT_DOUBLE_EQ(fx.friction(0.5), 0.5 * (1.0 - 0.4 * 0.5));
 }
 
+TEST(EffectKeys, NonlinearBondValuesReachTheLaw) {
+  System plastic;
+  build_system(parse_scenario(base, "effects.yaml", {"bonds.0.yield_stress=1e6", "bonds.0.hardening_ratio=0.25"}),
+               plastic);
+  const NonlinearBondParams p = NonlinearBondParams::of(plastic.laws.bond_laws.at(0));
+  EXPECT_DOUBLE_EQ(p.yield_stress, 1e6);
+  EXPECT_DOUBLE_EQ(p.hardening_ratio, 0.25);
+  EXPECT_TRUE(p.plastic());
+  EXPECT_FALSE(p.cracked());
+  System cracked;
+  build_system(parse_scenario(base, "effects.yaml", {"bonds.0.crack_density=0.4", "bonds.0.closure_strain=1e-3"}),
+               cracked);
+  const NonlinearBondParams c = NonlinearBondParams::of(cracked.laws.bond_laws.at(0));
+  EXPECT_DOUBLE_EQ(c.crack_density, 0.4);
+  EXPECT_DOUBLE_EQ(c.closure_strain, 1e-3);
+  EXPECT_TRUE(c.cracked());
+  EXPECT_FALSE(c.plastic());
+}
+
 TEST(EffectKeys, ErrorsNameTheKey) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"contacts.0.restitution=0.5", "restitution"},
       {"contacts.0.rolling_friction=-1", "rolling_friction"},
       {"contacts.0.fouling_index=2", "fouling_index"},
+      {"bonds.0.hardening_ratio=1.5", "hardening_ratio"},
+      {"bonds.0.crack_density=1", "crack_density"},
+      {"bonds.0.closure_strain=-1e-3", "closure_strain"},
+      {"bonds.0.yield_stress=-1", "yield_stress"},
   };
   for (const auto& [set, key] : cases) {
     try {
@@ -121,6 +144,12 @@ TEST(EffectKeys, ErrorsNameTheKey) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
+  }
+  try {
+    parse_scenario(base, "effects.yaml", {"bonds.0.yield_stress=1e6", "bonds.0.crack_density=0.5"});
+    ADD_FAILURE() << "an elasto-plastic, crack-closing bond accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("crack_density"), std::string::npos) << e.what();
   }
   try {
     parse_scenario(base, "effects.yaml", {"contacts.0.model=hertz_mindlin", "contacts.0.youngs_modulus=1e9",
