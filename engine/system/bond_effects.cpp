@@ -52,9 +52,15 @@ BondResult System::evaluate_bond_law(std::size_t k, const Vec3& n, const Vec3& v
   const ParallelBondLaw* law = laws.bond(particles.material[i], particles.material[j]);
   const NonlinearBondParams nl = law != nullptr ? NonlinearBondParams::of(*law) : NonlinearBondParams{};
   if (nl.plastic()) {
-    return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, [&](double fn, double vn, double h, BondState& b) {
-      return plastic_normal_force(nl, s, fn, vn, h, b);
-    });
+    const double up0 = st.up;
+    const BondResult res =
+        evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, [&](double fn, double vn, double h, BondState& b) {
+          return plastic_normal_force(nl, s, fn, vn, h, b);
+        });
+    // Plastic work is booked with the dissipation (as the bond dashpots' is), so the ledger
+    // closes with the elastic strain energy fn^2 / (2 k).
+    if (st.up != up0) energy.dashpot += plastic_work(nl, s, up0, st.up);
+    return res;
   }
   if (nl.cracked()) {
     const double length = particles.radius[i] + particles.radius[j];
@@ -63,6 +69,16 @@ BondResult System::evaluate_bond_law(std::size_t k, const Vec3& n, const Vec3& v
     });
   }
   return evaluate_parallel_bond(s, n, v_rel, w_rel, dt, st);
+}
+
+double System::bond_energy(std::size_t k) const {
+  const auto i = static_cast<std::size_t>(bonds.ia[k]);
+  const auto j = bonds.ib[k];
+  const ParallelBondLaw* law = j < 0 ? nullptr : laws.bond(particles.material[i], particles.material[static_cast<std::size_t>(j)]);
+  const NonlinearBondParams nl = law != nullptr ? NonlinearBondParams::of(*law) : NonlinearBondParams{};
+  if (!nl.cracked()) return bond_strain_energy(bonds.section[k], bonds.state[k]);
+  const double length = particles.radius[i] + particles.radius[static_cast<std::size_t>(j)];
+  return crack_closure_strain_energy(nl, bonds.section[k], length, bonds.state[k]);
 }
 
 }  // namespace ballast

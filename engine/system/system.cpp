@@ -649,7 +649,7 @@ void System::compute_bonds(double dt) {
       e.a = bonds.a[k];
       e.b = bonds.b[k];
       e.body = bonds.body[k];
-      energy.bond_released += bond_strain_energy(bonds.section[k], bonds.state[k]);
+      energy.bond_released += nonlinear ? bond_energy(k) : bond_strain_energy(bonds.section[k], bonds.state[k]);
       bonds.mark_broken(k, e);
       continue;
     }

@@ -242,6 +242,9 @@ class System {
   /// (nonlinear_bond.hpp), else the linear bond (bond_effects.cpp).
   [[nodiscard]] BondResult evaluate_bond_law(std::size_t k, const Vec3& n, const Vec3& v_rel, const Vec3& w_rel,
                                              double dt);
+  /// Strain energy of intact bond k under its own law (crack closure: the integral of its
+  /// non-linear normal force), J.
+  [[nodiscard]] double bond_energy(std::size_t k) const;
   void compute_wall_contacts(double dt);
   void first_half_kick_and_drift();
   /// Sums the unbalanced force, applies local damping and the second half kick in one pass.

@@ -1,6 +1,7 @@
 // System operations outside the time step: bond installation, time-step and density-scaling
 // queries, and reduced statistics.
 #include "engine/system/system.hpp"
+#include "engine/bond/nonlinear_bond.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -235,6 +236,9 @@ SystemStats System::stats() const {
       max_ratio = std::max(max_ratio, overlap / p.radius[i]);
     }
   }
+  // A crack-closure bond's normal energy is not fn^2 / (2 k): look its law up only then.
+  const bool cracked = std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(),
+                                   [](const ParallelBondLaw& l) { return NonlinearBondParams::of(l).cracked(); });
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (bonds.ia[k] >= static_cast<std::int64_t>(p.n_owned) || bonds.ia[k] < 0) continue;
     if (bonds.broken[k]) {
@@ -242,7 +246,7 @@ SystemStats System::stats() const {
       continue;
     }
     ++counts[3];
-    e[3] += bond_strain_energy(bonds.section[k], bonds.state[k]);
+    e[3] += cracked ? bond_energy(k) : bond_strain_energy(bonds.section[k], bonds.state[k]);
   }
   reducer().sum(std::span<double>(e, 5));
   reducer().sum(std::span<std::int64_t>(counts, 5));

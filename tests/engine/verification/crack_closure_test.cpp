@@ -4,7 +4,8 @@
 // integrates to the compressive force
 //   F_c(eps) = kbar A L (eps - d0 eps_c (1 - exp(-eps / eps_c))),
 // checked along the push, on the way back (non-linear elastic: the same path) and against
-// Simpson's quadrature of the stiffness law; in tension the bond is the linear one.
+// Simpson's quadrature of the stiffness law, with the stored energy its integral; in tension the
+// bond is the linear one.
 
 #include "engine/bond/nonlinear_bond.hpp"
 #include "tests/engine/verification/verification_support.hpp"
@@ -72,6 +73,10 @@ TEST(CrackClosure, CompressionFollowsTheIntegratedClosureLaw) {
     worst = std::max(worst, std::abs(-sys.bonds.state[0].fn - closed_form(eps)) / f_max);
   }
   const double f_end = -sys.bonds.state[0].fn;
+  // Stored energy: the integral of F_c, kbar A L^2 (eps^2 / 2 - d0 eps_c (eps - eps_c (1 - exp(-eps / eps_c)))).
+  const double energy = kbar * area * length * length *
+                        (0.5 * eps_max * eps_max - d0 * eps_c * (eps_max + eps_c * std::expm1(-eps_max / eps_c)));
+  const double stored = sys.stats().bond_strain;
   const double quad = quadrature(eps_max);
   sys.particles.v[1] = Vec3(du / dt, 0.0, 0.0);
   for (int s = steps - 1; s >= 0; --s) {
@@ -87,11 +92,12 @@ TEST(CrackClosure, CompressionFollowsTheIntegratedClosureLaw) {
   const double secant_linear = kbar * area * eps_max * length;
   std::printf("[crack closure d0 %.2f eps_c %.1e] at 5 eps_c: F %.6g N (closed form %.6g, quadrature %.6g, "
               "linear bond %.6g); max |F - F_closed| / F_max loading %.3g, unloading %.3g; tension %.6g N "
-              "(linear %.6g)\n",
-              d0, eps_c, f_end, f_max, quad, secant_linear, worst, worst_back, f_tension, linear);
+              "(linear %.6g); stored energy %.9g J (closed form %.9g)\n",
+              d0, eps_c, f_end, f_max, quad, secant_linear, worst, worst_back, f_tension, linear, stored, energy);
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(worst_back, 1e-9);
   EXPECT_NEAR(f_end / quad, 1.0, 1e-9);
+  EXPECT_NEAR(stored / energy, 1.0, 1e-9);
   EXPECT_NEAR(f_tension / linear, 1.0, 1e-9);
   // The cracks make a difference worth testing: the closed-form force is d0 eps_c / eps_max
   // (12 %) below the linear bond's at eps_max.

@@ -94,6 +94,11 @@ TEST(NonlinearBond, TensionCycleFollowsTheBilinearKinematicHardeningPath) {
   // The plastic displacement after the pull is the permanent set the unloading will show.
   const double set_expected = 2.0 * (1.0 - h) * u_y;
   EXPECT_NEAR(pair.sys.bonds.state[0].up / set_expected, 1.0, 1e-9);
+  // Energy: the work of the pull, closed form F_y u_y (5/2 + 2 h), is the elastic strain energy
+  // plus the plastic work booked with the dissipation.
+  const double work = f_y * u_y * (2.5 + 2.0 * h);
+  const double booked = pair.sys.stats().bond_strain + pair.sys.energy.dashpot;
+  EXPECT_NEAR(booked / work, 1.0, 1e-9);
   double zero_crossing = -1.0;
   double previous = pair.force();
   const int back = 5 * steps_per_uy / 2;
@@ -115,8 +120,8 @@ TEST(NonlinearBond, TensionCycleFollowsTheBilinearKinematicHardeningPath) {
   const double u_break = u2 + s * du;
   const double u_f = u_y + (sigma_c - sigma_y) * area / (h * k);
   std::printf("[plastic bond h %.2f] max |F - F_closed| / F_y %.3g; permanent set %.6g um (closed form %.6g); "
-              "breaks at u %.6g um (closed form %.6g, step %.3g um)\n",
-              h, worst, 1e6 * zero_crossing, 1e6 * set_expected, 1e6 * u_break, 1e6 * u_f, 1e6 * du);
+              "breaks at u %.6g um (closed form %.6g, step %.3g um); pull work booked %.9g J (closed form %.9g)\n",
+              h, worst, 1e6 * zero_crossing, 1e6 * set_expected, 1e6 * u_break, 1e6 * u_f, 1e6 * du, booked, work);
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(zero_crossing / set_expected, 1.0, 1e-9);
   ASSERT_EQ(pair.sys.bonds.broken[0], 1);
