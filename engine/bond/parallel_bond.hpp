@@ -159,8 +159,8 @@ template <class NormalUpdate>
 [[gnu::always_inline]] inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n,
                                                                 const Vec3& v_rel, const Vec3& w_rel,
                                                                 double dt, BondState& st) {
-  return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st,
-                                     [&s](double fn, double vn, double h, BondState&) { return fn + s.kn_area * vn * h; });
+  const auto linear = [&s](double fn, double vn, double h, BondState&) { return fn + s.kn_area * vn * h; };
+  return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, linear);
 }
 
 /// Strain energy stored in a bond, J.

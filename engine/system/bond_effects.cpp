@@ -72,12 +72,13 @@ BondResult System::evaluate_bond_law(std::size_t k, const Vec3& n, const Vec3& v
 }
 
 double System::bond_energy(std::size_t k) const {
+  if (bonds.ib[k] < 0) return bond_strain_energy(bonds.section[k], bonds.state[k]);
   const auto i = static_cast<std::size_t>(bonds.ia[k]);
-  const auto j = bonds.ib[k];
-  const ParallelBondLaw* law = j < 0 ? nullptr : laws.bond(particles.material[i], particles.material[static_cast<std::size_t>(j)]);
+  const auto j = static_cast<std::size_t>(bonds.ib[k]);
+  const ParallelBondLaw* law = laws.bond(particles.material[i], particles.material[j]);
   const NonlinearBondParams nl = law != nullptr ? NonlinearBondParams::of(*law) : NonlinearBondParams{};
   if (!nl.cracked()) return bond_strain_energy(bonds.section[k], bonds.state[k]);
-  const double length = particles.radius[i] + particles.radius[static_cast<std::size_t>(j)];
+  const double length = particles.radius[i] + particles.radius[j];
   return crack_closure_strain_energy(nl, bonds.section[k], length, bonds.state[k]);
 }
 
