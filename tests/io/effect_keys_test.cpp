@@ -1,6 +1,7 @@
 // The effect catalogue (engine/effects/catalog.hpp) against the YAML schema: every override key
 // template of every implemented effect, at both bounds and at its 'off' value, parses and lands
 // in the spec; the effect keys' validation errors name the key.
+#include "engine/bond/nonlinear_bond.hpp"
 #include "engine/effects/catalog.hpp"
 #include "engine/scenario/builder.hpp"
 #include "io/input_error.hpp"
@@ -39,11 +40,11 @@ std::string fill(const std::string& key) {
   return key;
 }
 
-// Whether the effect of `key` is on in the built law (contact effects or bond corrosion).
+// Whether the effect of `key` is on in the built law (contact effects or a bond effect).
 bool effect_on(const System& sys, const std::string& key) {
   if (key.rfind("bonds.", 0) == 0) {
     const ParallelBondLaw& b = sys.laws.bond_laws.at(0);
-    return b.psc_rate > 0.0 || b.damping_normal > 0.0 || b.damping_shear > 0.0;
+    return b.psc_rate > 0.0 || b.damping_normal > 0.0 || b.damping_shear > 0.0 || NonlinearBondParams::of(b).on();
   }
   return sys.laws.contact_laws.at(0).effects.any();
 }
@@ -71,7 +72,8 @@ TEST(EffectKeys, EveryImplementedCatalogueKeyParsesAtItsBoundsAndBuilds) {
         ASSERT_NO_THROW(sc = parse_scenario(base, "effects.yaml", set));
         System sys;
         ASSERT_NO_THROW(build_system(sc, sys));
-        EXPECT_TRUE(effect_on(sys, p.key) || (v == 0.0 && p.key.find("psc_rate") != std::string::npos));
+        // A bound that is the parameter's 'off' value (psc_rate 0, crack_density 0) switches it off.
+        EXPECT_TRUE(effect_on(sys, p.key) || v == p.off);
         ++checked;
       }
     }
@@ -83,7 +85,7 @@ TEST(EffectKeys, EveryImplementedCatalogueKeyParsesAtItsBoundsAndBuilds) {
     build_system(parse_scenario(base, "effects.yaml", off), sys);
     EXPECT_FALSE(effect_on(sys, effect.parameters.at(0).key)) << effect.name;
   }
-  EXPECT_GE(checked, 12);
+  EXPECT_GE(checked, 16);
 }
 
 TEST(EffectKeys, ValuesReachTheLaw) {
@@ -106,11 +108,34 @@ TEST(EffectKeys, ValuesReachTheLaw) {
   EXPECT_DOUBLE_EQ(fx.friction(0.5), 0.5 * (1.0 - 0.4 * 0.5));
 }
 
+TEST(EffectKeys, NonlinearBondValuesReachTheLaw) {
+  System plastic;
+  build_system(parse_scenario(base, "effects.yaml", {"bonds.0.yield_stress=1e6", "bonds.0.hardening_ratio=0.25"}),
+               plastic);
+  const NonlinearBondParams p = NonlinearBondParams::of(plastic.laws.bond_laws.at(0));
+  EXPECT_DOUBLE_EQ(p.yield_stress, 1e6);
+  EXPECT_DOUBLE_EQ(p.hardening_ratio, 0.25);
+  EXPECT_TRUE(p.plastic());
+  EXPECT_FALSE(p.cracked());
+  System cracked;
+  build_system(parse_scenario(base, "effects.yaml", {"bonds.0.crack_density=0.4", "bonds.0.closure_strain=1e-3"}),
+               cracked);
+  const NonlinearBondParams c = NonlinearBondParams::of(cracked.laws.bond_laws.at(0));
+  EXPECT_DOUBLE_EQ(c.crack_density, 0.4);
+  EXPECT_DOUBLE_EQ(c.closure_strain, 1e-3);
+  EXPECT_TRUE(c.cracked());
+  EXPECT_FALSE(c.plastic());
+}
+
 TEST(EffectKeys, ErrorsNameTheKey) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"contacts.0.restitution=0.5", "restitution"},
       {"contacts.0.rolling_friction=-1", "rolling_friction"},
       {"contacts.0.fouling_index=2", "fouling_index"},
+      {"bonds.0.hardening_ratio=1.5", "hardening_ratio"},
+      {"bonds.0.crack_density=1", "crack_density"},
+      {"bonds.0.closure_strain=-1e-3", "closure_strain"},
+      {"bonds.0.yield_stress=-1", "yield_stress"},
   };
   for (const auto& [set, key] : cases) {
     try {
@@ -119,6 +144,12 @@ TEST(EffectKeys, ErrorsNameTheKey) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
+  }
+  try {
+    parse_scenario(base, "effects.yaml", {"bonds.0.yield_stress=1e6", "bonds.0.crack_density=0.5"});
+    ADD_FAILURE() << "an elasto-plastic, crack-closing bond accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("crack_density"), std::string::npos) << e.what();
   }
   try {
     parse_scenario(base, "effects.yaml", {"contacts.0.model=hertz_mindlin", "contacts.0.youngs_modulus=1e9",
