@@ -14,6 +14,9 @@ namespace {
 Eigen::MatrixXd orthogonal_to(const Eigen::MatrixXd& m, const Eigen::MatrixXd& base) {
   if (base.cols() == 0) return m;
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(base);
+  // Declared parameters the data cannot see (a zero Jacobian) absorb nothing; Eigen's solve of a
+  // rank-0 system is not defined.
+  if (qr.rank() == 0) return m;
   return m - base * qr.solve(m);
 }
 

@@ -214,6 +214,8 @@ RunsTest combine_runs(std::span<const RunsTest> tests) {
   if (c.variance > 0.0) {
     c.z = (c.runs - c.expected) / std::sqrt(c.variance);
     c.p = normal_two_sided(c.z);
+  } else if (one_sided_p < 1.0) {
+    c.z = -std::numeric_limits<double>::infinity();  // every curve one-signed: as few runs as can be
   }
   // Curves that never change sign add no variance; their joint chance still counts.
   c.p = std::min(c.p, std::min(1.0, 2.0 * one_sided_p));

@@ -64,5 +64,27 @@ TEST(RankEffects, OneSidedEffectPushingTheWrongWayExplainsNothing) {
   EXPECT_EQ(ranked[1].chi2_removed, 0.0);
 }
 
+// A declared parameter the data cannot see (an all-zero Jacobian column) absorbs nothing: the
+// ranking is that of no declared parameters, not NaN.
+TEST(RankEffects, AnUnidentifiedDeclaredParameterAbsorbsNothing) {
+  const int m = 20;
+  Eigen::VectorXd residual(m);
+  Eigen::MatrixXd hidden(m, 1), other(m, 1);
+  for (int i = 0; i < m; ++i) {
+    residual(i) = 3.0 * (i + 1.0) / m;
+    hidden(i, 0) = (i + 1.0) / m;
+    other(i, 0) = std::cos(0.7 * i);
+  }
+  const Eigen::MatrixXd blind = Eigen::MatrixXd::Zero(m, 1);
+  std::vector<EffectSignature> sigs(2);
+  sigs[0] = {"hidden", hidden, {true}};
+  sigs[1] = {"other", other, {false}};
+  const auto scores = rank_effects(residual, blind, sigs);
+  ASSERT_EQ(scores.size(), 2u);
+  EXPECT_EQ(scores[0].name, "hidden");
+  EXPECT_NEAR(scores[0].fraction, 1.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(scores[1].bic_gain));
+}
+
 }  // namespace
 }  // namespace ballast

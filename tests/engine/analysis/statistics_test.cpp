@@ -82,6 +82,10 @@ TEST(RunsTest, FindsASmoothMisfitAndPassesNoise) {
   EXPECT_LT(combine_runs(both).p, 1e-3);
   const std::vector<double> one_sided{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
   EXPECT_NEAR(runs_test(one_sided).p, 2.0 * std::pow(0.5, 10), 1e-15);
+  // A single one-signed curve: the combined test has no variance but the fewest runs there are.
+  const std::vector<RunsTest> alone{runs_test(one_sided)};
+  EXPECT_NEAR(combine_runs(alone).p, 2.0 * std::pow(0.5, 10), 1e-15);
+  EXPECT_LT(combine_runs(alone).z, 0.0);
 }
 
 }  // namespace
