@@ -552,7 +552,8 @@ spec::WallGeometry read_geometry(const MapReader& m, std::size_t kind) {
       return spec::ConeGeometry{m.vec3("apex", "m"), m.direction("axis"),
                                 m.number("radius", Range::positive, "m"),
                                 m.number("height", Range::positive, "m"),
-                                m.boolean_or("capped", true)};
+                                m.boolean_or("capped", true),
+                                m.number_or("tip_radius", Range::non_negative, "m", 0.0)};
     default:
       return spec::CylinderGeometry{m.vec3("base", "m"), m.direction("axis"),
                                     m.number("radius", Range::positive, "m"),
@@ -623,7 +624,7 @@ spec::Wall read_wall(const MapReader& m, Names& names) {
       break;
     case 5:
       m.allow({"name", "material", "type", "area", "motion", "enabled", "apex", "axis", "radius", "height",
-               "capped"},
+               "capped", "tip_radius"},
               what);
       break;
     default:

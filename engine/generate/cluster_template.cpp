@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -309,8 +310,8 @@ ClusterTemplate generate_template(const TemplateBody& body) {
     return std::sqrt(best);
   };
 
-  // Voxels of the body measure coverage; candidate centres sit on every second voxel.
-  // About 16,000 cells over the bounding box: fine enough for 41-44 spheres, cheap to search.
+  // Voxels of the body measure coverage and are the candidate centres. About 16,000 cells over
+  // the bounding box: fine enough to seat a sphere on two or three others within the pair rules.
   const double h = std::cbrt(8.0 * a.prod() / 16000.0);
   const Eigen::Vector3i n = (2.0 * a / h).array().ceil().cast<int>();
   std::vector<Vec3> voxels;
@@ -322,10 +323,8 @@ ClusterTemplate generate_template(const TemplateBody& body) {
         const Vec3 x = Vec3(i + 0.5, j + 0.5, k + 0.5) * h - n.cast<double>() * (0.5 * h);
         if (!inside(x)) continue;
         voxels.push_back(x);
-        if (i % 2 == 0 && j % 2 == 0 && k % 2 == 0) {
-          cand.push_back(x);
-          cand_r.push_back(inscribed(x));
-        }
+        cand.push_back(x);
+        cand_r.push_back(inscribed(x));
       }
   if (cand.empty()) throw std::runtime_error("generate_template: body too small for its grid: " + body.name);
   const double r_max = *std::max_element(cand_r.begin(), cand_r.end());
@@ -334,11 +333,42 @@ ClusterTemplate generate_template(const TemplateBody& body) {
 
   std::vector<char> covered(voxels.size(), 0);
   std::vector<SphereSeed> chosen;
-  const auto connected = [&](const Vec3& x, double r) {
-    if (chosen.empty()) return true;
-    for (const auto& c : chosen)
-      if ((c.x - x).norm() < r + c.radius - 0.1 * std::min(r, c.radius)) return true;
-    return false;
+  // Overlap depth of a sphere of radius r at x with chosen sphere c, over the smaller radius.
+  const auto depth = [](const Vec3& x, double r, const SphereSeed& c) {
+    return (r + c.radius - (c.x - x).norm()) / std::min(r, c.radius);
+  };
+  // Each chosen pair is either bonded (depth in [min_overlap, max_overlap]) or clearly apart
+  // (depth <= -clearance), so the bond count does not hang on a near-touch.
+  const auto admissible = [&](const Vec3& x, double r) {
+    bool joined = chosen.empty();
+    for (const auto& c : chosen) {
+      const double d = depth(x, r, c);
+      if (d > body.max_overlap + 1e-12) return false;
+      if (d >= body.min_overlap) joined = true;
+      else if (d > 1e-12 - body.clearance) return false;
+    }
+    return joined;
+  };
+  // Largest admissible radius in [r_min, r0] at x, or 0. Each depth grows with r, so the largest
+  // admissible radius is r0 or a radius at which some pair sits at the upper end of an allowed
+  // band (depth max_overlap or -clearance): try those from the top down.
+  std::vector<double> trial;
+  const auto largest_radius = [&](const Vec3& x, double r0) {
+    trial.assign(1, r0);
+    for (const auto& c : chosen) {
+      const double dist = (c.x - x).norm();
+      for (const double f : {body.max_overlap, -body.clearance}) {
+        // r + rc - dist = f min(r, rc): solve on the branch r <= rc, then on r >= rc.
+        const double below = (dist - c.radius) / (1.0 - f);
+        const double above = dist - c.radius * (1.0 - f);
+        const double r = below <= c.radius ? below : above;
+        if (r < r0 && r >= r_min * (1.0 - 1e-12)) trial.push_back(r);
+      }
+    }
+    std::sort(trial.begin(), trial.end(), std::greater<>());
+    for (const double r : trial)
+      if (admissible(x, std::max(r, r_min))) return std::max(r, r_min);
+    return 0.0;
   };
   const auto gain = [&](const Vec3& x, double r) {
     int g = 0;
@@ -346,28 +376,48 @@ ClusterTemplate generate_template(const TemplateBody& body) {
       if (!covered[v] && (voxels[v] - x).squaredNorm() < r * r) ++g;
     return g;
   };
+  const auto bonds_with_chosen = [&](const Vec3& x, double r) {
+    int k = 0;
+    for (const auto& c : chosen) k += depth(x, r, c) >= body.min_overlap ? 1 : 0;
+    return k;
+  };
+  int bonds = 0;
   for (int pick = 0; pick < body.sphere_count; ++pick) {
     const bool last = pick + 1 == body.sphere_count;
     bool need_small = last;
     for (const auto& c : chosen) need_small = need_small && c.radius > r_min * (1.0 + 1e-9);
-    int best_gain = -1;
+    // Bonds this sphere should add to keep the running total on target_bonds * pick / (n - 1).
+    const int want = body.target_bonds > 0
+                         ? std::max(1, static_cast<int>(std::lround(body.target_bonds * pick /
+                                                                    (body.sphere_count - 1.0))) - bonds)
+                         : 0;
+    int best_miss = std::numeric_limits<int>::max(), best_gain = -1, best_new = 0;
     std::size_t best = 0;
+    double best_r = 0.0;
     for (std::size_t c = 0; c < cand.size(); ++c) {
-      const double r = need_small ? r_min : cand_r[c];
-      if (!connected(cand[c], r)) continue;
-      const int g = gain(cand[c], r);
       // The first sphere is the largest inscribed one: it fixes r_max.
       if (pick == 0 && cand_r[c] < r_max) continue;
-      if (g > best_gain) {
+      const double r = need_small ? (admissible(cand[c], r_min) ? r_min : 0.0) : largest_radius(cand[c], cand_r[c]);
+      if (r <= 0.0) continue;
+      const int added = bonds_with_chosen(cand[c], r);
+      const int miss = body.target_bonds > 0 ? std::max(0, std::abs(added - want)) : 0;
+      if (miss > best_miss) continue;
+      const int g = gain(cand[c], r);
+      if (miss < best_miss || g > best_gain) {
+        best_miss = miss;
         best_gain = g;
         best = c;
+        best_r = r;
+        best_new = added;
       }
     }
-    if (best_gain < 0) throw std::runtime_error("generate_template: no connected candidate for " + body.name);
-    const double r = need_small ? r_min : cand_r[best];
-    chosen.push_back({cand[best], r});
+    if (best_gain < 0)
+      throw std::runtime_error("generate_template: no admissible candidate for sphere " + std::to_string(pick + 1) +
+                               " of " + body.name);
+    chosen.push_back({cand[best], best_r});
+    bonds += best_new;
     for (std::size_t v = 0; v < voxels.size(); ++v)
-      if ((voxels[v] - cand[best]).squaredNorm() < r * r) covered[v] = 1;
+      if ((voxels[v] - cand[best]).squaredNorm() < best_r * best_r) covered[v] = 1;
   }
 
   const SphereSeed hull = enclosing_sphere(chosen);

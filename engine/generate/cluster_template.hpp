@@ -83,14 +83,28 @@ struct TemplateBody {
   std::vector<double> plane_offsets;
   int sphere_count = 41;
   double radius_ratio = 5.0;  // largest : smallest sphere radius
+  // Pair rules, in units of the smaller radius of a pair, d = overlap depth r1 + r2 - distance:
+  // a bonded pair has min_overlap <= d <= max_overlap; any other pair is apart by a gap of at
+  // least `clearance` (d <= -clearance), so bonds installed with a small gap are just the
+  // overlapping pairs, whatever the cluster size.
+  double max_overlap = 0.8;
+  double min_overlap = 0.1;
+  double clearance = 0.02;
+  // Bonds (overlapping pairs) wanted in the whole cluster; 0 = no target. Each sphere is then
+  // chosen among the candidates adding the number of bonds that keeps the running count on
+  // target_bonds * (spheres so far - 1) / (sphere_count - 1), and by volume gain among those.
+  int target_bonds = 0;
 };
 
 /// Fills the body with spheres, deterministically: candidate centres on a grid inside the body
-/// get the radius of the largest inscribed sphere there, clamped to [r_max / ratio, r_max]; spheres
-/// are chosen greedily by how much uncovered body volume they add, and each must overlap one
-/// already chosen by at least a tenth of the smaller radius, so the cluster is one connected piece
-/// (parallel bonds join every sphere). The last sphere is forced to r_max / ratio if no smaller
-/// one was chosen, so the ratio is exact. The result is normalised to a unit enclosing sphere.
+/// get the radius of the largest inscribed sphere there, clamped to [r_max / ratio, r_max] and
+/// shrunk (not below r_max / ratio) until every pair with the chosen spheres obeys the pair rules
+/// of TemplateBody; spheres are chosen greedily by how much uncovered body volume they add, and
+/// each must overlap one already chosen by at least min_overlap, so the cluster is one connected
+/// piece (parallel bonds join every sphere). Capping the overlap keeps each sphere to a few
+/// neighbours (few bonds, as 002's clusters). The last sphere is forced to r_max / ratio if no
+/// smaller one was chosen, so the ratio is exact. The result is normalised to a unit enclosing
+/// sphere.
 ClusterTemplate generate_template(const TemplateBody& body);
 
 }  // namespace ballast

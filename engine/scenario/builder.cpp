@@ -163,7 +163,7 @@ WallGeometry make_geometry(const spec::WallGeometry& geometry) {
         } else if constexpr (std::is_same_v<G, spec::DiscGeometry>) {
           return WallGeometry::disc(g.center, g.axis, g.radius);
         } else if constexpr (std::is_same_v<G, spec::ConeGeometry>) {
-          return WallGeometry::cone(g.apex, g.axis, g.radius, g.height, g.capped);
+          return WallGeometry::cone(g.apex, g.axis, g.radius, g.height, g.capped, g.tip_radius);
         } else {
           return WallGeometry::cylinder(g.base, g.axis, g.radius, g.height);
         }

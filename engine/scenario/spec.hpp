@@ -212,6 +212,7 @@ struct ConeGeometry {
   double radius = 0.0;
   double height = 0.0;
   bool capped = true;  ///< close the base with a disc
+  double tip_radius = 0.0;  ///< spherical tip tangent to the side, m (0: sharp)
 };
 /// Open cylinder surface of radius `radius` from `base` along `axis` for `height`.
 struct CylinderGeometry {

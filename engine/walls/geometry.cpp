@@ -274,12 +274,31 @@ WallGeometry WallGeometry::disc(const Vec3& center, const Vec3& axis, double rad
 }
 
 WallGeometry WallGeometry::cone(const Vec3& apex, const Vec3& axis, double radius, double height,
-                                bool capped) {
+                                bool capped, double tip_radius) {
   if (!finite(apex)) throw std::invalid_argument("cone: apex must be finite");
   check_positive(radius, "cone", "radius");
   check_positive(height, "cone", "height");
-  std::vector<Vec2> profile{Vec2(0, 0), Vec2(radius, height)};
-  if (capped) profile.emplace_back(0, height);
+  if (!(tip_radius >= 0.0) || !std::isfinite(tip_radius))
+    throw std::invalid_argument("cone: tip_radius must be finite and >= 0");
+  std::vector<Vec2> profile{Vec2(0, 0)};
+  double base_z = height;
+  if (tip_radius > 0.0) {
+    // Cap centre on the axis at tip_radius; it meets the side where the side's normal points
+    // at it: polar angle 90 deg - half-angle from the axis.
+    const double half = std::atan2(radius, height);
+    const double arc = 0.5 * pi - half;
+    constexpr int segments = 24;
+    for (int k = 1; k <= segments; ++k) {
+      const double t = arc * k / segments;
+      profile.emplace_back(tip_radius * std::sin(t), tip_radius * (1.0 - std::cos(t)));
+    }
+    const Vec2 tangent = profile.back();
+    if (!(tangent.x() < radius))
+      throw std::invalid_argument("cone: tip_radius too large for the base radius");
+    base_z = tangent.y() + (radius - tangent.x()) * height / radius;
+  }
+  profile.emplace_back(radius, base_z);
+  if (capped) profile.emplace_back(0, base_z);
   return revolution(apex, checked_axis(axis, "cone"), std::move(profile));
 }
 

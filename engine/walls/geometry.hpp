@@ -74,9 +74,14 @@ class WallGeometry {
   static WallGeometry disc(const Vec3& center, const Vec3& axis, double radius);
   /// Lateral surface of a cone with apex `apex`, opening along `axis` to a base circle of
   /// `radius` at distance `height` from the apex (feature 0); `capped` adds the base disc
-  /// (feature 1). Two-sided.
+  /// (feature 1). Two-sided. With `tip_radius` > 0 the tip is a spherical cap of that radius
+  /// tangent to the side (ISRM point-load platens: 60 degrees, 5 mm tip): `apex` is then the
+  /// foremost point of the cap, the side keeps the half-angle atan(radius / height), and the
+  /// base circle of `radius` comes tip_radius (1 / sin(half-angle) - 1) nearer the apex. The cap
+  /// is a polyline of 24 segments in the profile (features 0..23; sag 2.4e-4 tip_radius at 60 deg),
+  /// the side and base follow. Throws std::invalid_argument if the cap does not fit the base.
   static WallGeometry cone(const Vec3& apex, const Vec3& axis, double radius, double height,
-                           bool capped);
+                           bool capped, double tip_radius = 0.0);
   /// Open lateral surface of a cylinder from `base` to base + height * axis (no caps; add discs
   /// for them). Two-sided.
   static WallGeometry cylinder(const Vec3& base, const Vec3& axis, double radius, double height);

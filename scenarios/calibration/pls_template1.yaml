@@ -17,27 +17,28 @@ contacts:
   - {materials: [ballast, ballast], emod: 1.2e9, kratio: 1.0, friction: 0.28}
   - {materials: [ballast, platen], emod: 1.2e9, kratio: 1.0, friction: 0.28}
 bonds:
-  # Table 1. The template spheres overlap (up to 0.8 of R1 + R2): the contact counts overlap from
+  # Table 1. The template spheres overlap (up to 0.8 of the smaller radius): the contact counts overlap from
   # the bonding on (PFC's incremental linear mode), or the overlaps would burst the bonds at once.
   - {materials: [ballast, ballast], gap: 2.0e-8, radius_multiplier: 1.0, emod: 1.2e8, kratio: 1.0,
      tensile_strength: 1.7e7, cohesion: 1.65e7, friction_angle_deg: 55, incremental_contact: true}
 particles:
   # Rest pose: shortest principal axis vertical (the lump lies on its broadest side, and ISRM loads
-  # an irregular lump across its smallest dimension), then tilted by 14.7 deg so that the loading
-  # axis (x = y = 0) runs through the centres of the sphere on top (r 3.7 mm) and the lowest one
-  # (r 3.7 mm), two spheres not bonded to each other, as an operator seats the tips on two crowns
-  # of the lump: both tip contacts push along the axis. Tip distance D0 = 19.04 mm. The lowest
+  # an irregular lump across its smallest dimension), then tilted by 20.0 deg so that the loading
+  # axis (x = y = 0) runs through the centres of the sphere on top (r 3.0 mm) and the lowest one
+  # (r 3.0 mm), two spheres not bonded to each other, as an operator seats the tips on two crowns
+  # of the lump: both tip contacts push along the axis. Tip distance D0 = 27.91 mm. The lowest
   # point is 10 um above the disc. (Pose search: scenarios/calibration/README.md.)
   - {type: cluster, material: ballast, template: ../templates/template_1.csv, size: 0.051,
-     orientation: rest, rotation_deg: [-1.1524, -14.6181, 0.1478], center: [-0.000019, -0.000001, 0.009507]}
+     orientation: rest, rotation_deg: [0.4015, 20.0384, 0], center: [-0.007920, -0.000183, 0.014961]}
 walls:
   - {name: disc, material: platen, type: disc, center: [0, 0, 0], axis: [0, 0, 1], radius: 0.04}
   # ISRM point-load platens: 60-degree cones (half-angle 30 deg), tips on the loading axis. The top
-  # tip starts 0.2 mm above the lump (its top is at z = 19.046 mm).
-  - {name: top, material: platen, type: cone, apex: [0, 0, 0.019246], axis: [0, 0, 1], radius: 0.011547,
+  # tip starts 0.2 mm above the sphere under it (at z = 25.079 mm; other spheres reach
+  # z = 27.510 mm, outside the cone).
+  - {name: top, material: platen, type: cone, apex: [0, 0, 0.028122], axis: [0, 0, 1], radius: 0.011547, tip_radius: 0.005,
      height: 0.02}
   # The cone that replaces the disc, tip where the disc was: off until the swap.
-  - {name: bottom, material: platen, type: cone, apex: [0, 0, 0], axis: [0, 0, -1], radius: 0.011547,
+  - {name: bottom, material: platen, type: cone, apex: [0, 0, 0], axis: [0, 0, -1], radius: 0.011547, tip_radius: 0.005,
      height: 0.02, enabled: false}
 stages:
   - {name: bond, steps: 1, install_bonds: true}

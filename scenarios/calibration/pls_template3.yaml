@@ -17,27 +17,28 @@ contacts:
   - {materials: [ballast, ballast], emod: 1.2e9, kratio: 1.0, friction: 0.28}
   - {materials: [ballast, platen], emod: 1.2e9, kratio: 1.0, friction: 0.28}
 bonds:
-  # Table 1. The template spheres overlap (up to 0.8 of R1 + R2): the contact counts overlap from
+  # Table 1. The template spheres overlap (up to 0.8 of the smaller radius): the contact counts overlap from
   # the bonding on (PFC's incremental linear mode), or the overlaps would burst the bonds at once.
   - {materials: [ballast, ballast], gap: 2.0e-8, radius_multiplier: 1.0, emod: 1.2e8, kratio: 1.0,
      tensile_strength: 1.7e7, cohesion: 1.65e7, friction_angle_deg: 55, incremental_contact: true}
 particles:
   # Rest pose: shortest principal axis vertical (the lump lies on its broadest side, and ISRM loads
-  # an irregular lump across its smallest dimension), then tilted by 0.4 deg so that the loading
-  # axis (x = y = 0) runs through the centres of the sphere on top (r 9.5 mm) and the lowest one
-  # (r 9.5 mm). In this flat lump every admissible pair of crowns belongs to two spheres that
-  # overlap and are bonded to each other (README). Tip distance D0 = 21.93 mm. The lowest
+  # an irregular lump across its smallest dimension), then tilted by 15.8 deg so that the loading
+  # axis (x = y = 0) runs through the centres of the sphere on top (r 2.5 mm) and the lowest one
+  # (r 2.1 mm), two spheres not bonded to each other, as an operator seats the tips on two crowns
+  # of the lump: both tip contacts push along the axis. Tip distance D0 = 19.08 mm. The lowest
   # point is 10 um above the disc. (Pose search: scenarios/calibration/README.md.)
   - {type: cluster, material: ballast, template: ../templates/template_3.csv, size: 0.047,
-     orientation: rest, rotation_deg: [0.0980, 0.4174, 0.0004], center: [0.000729, 0.000090, 0.012447]}
+     orientation: rest, rotation_deg: [12.3149, 9.9771, 0], center: [-0.004716, 0.010147, 0.012419]}
 walls:
   - {name: disc, material: platen, type: disc, center: [0, 0, 0], axis: [0, 0, 1], radius: 0.04}
   # ISRM point-load platens: 60-degree cones (half-angle 30 deg), tips on the loading axis. The top
-  # tip starts 0.2 mm above the lump (its top is at z = 21.936 mm).
-  - {name: top, material: platen, type: cone, apex: [0, 0, 0.022136], axis: [0, 0, 1], radius: 0.011547,
+  # tip starts 0.2 mm above the sphere under it (at z = 19.088 mm; other spheres reach
+  # z = 23.867 mm, outside the cone).
+  - {name: top, material: platen, type: cone, apex: [0, 0, 0.019288], axis: [0, 0, 1], radius: 0.011547, tip_radius: 0.005,
      height: 0.02}
   # The cone that replaces the disc, tip where the disc was: off until the swap.
-  - {name: bottom, material: platen, type: cone, apex: [0, 0, 0], axis: [0, 0, -1], radius: 0.011547,
+  - {name: bottom, material: platen, type: cone, apex: [0, 0, 0], axis: [0, 0, -1], radius: 0.011547, tip_radius: 0.005,
      height: 0.02, enabled: false}
 stages:
   - {name: bond, steps: 1, install_bonds: true}

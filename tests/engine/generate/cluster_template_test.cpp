@@ -18,6 +18,8 @@ namespace {
 // pictures, so the bodies follow its words: axis ratios set elongation and flatness, cutting
 // planes (corners and edges) set angularity. Run this test with BALLAST_WRITE_TEMPLATES=1 to
 // rewrite the CSVs after changing a body.
+constexpr int seed_bonds_per_cluster = 115;  // 110,469 / 960 (002, "Test Set-up")
+
 std::vector<TemplateBody> bodies() {
   const double s3 = 1.0 / std::sqrt(3.0);
   std::vector<TemplateBody> b(4);
@@ -54,6 +56,13 @@ std::vector<TemplateBody> bodies() {
     const Vec3 n((i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0);
     b[3].plane_normals.push_back(n * s3);
     b[3].plane_offsets.push_back(0.66);
+  }
+  // Bonds: 002 reports 110,469 parallel bonds for its 960 clusters (equal shares of the four
+  // templates), 115 per cluster. Each template aims at that, with overlaps of at most 0.8 of the
+  // smaller radius (TemplateBody).
+  for (auto& t : b) {
+    t.target_bonds = seed_bonds_per_cluster;
+    t.max_overlap = 0.8;
   }
   return b;
 }
@@ -154,6 +163,47 @@ TEST(ClusterTemplate, FilesHaveCountsRatioAndUnitSize) {
 TEST(ClusterTemplate, SpheresFormOneConnectedCluster) {
   // 002's bond gap is 2e-5 mm; the templates connect by overlap alone (gap 0).
   for (const auto& t : load_all()) EXPECT_TRUE(connected(t.spheres, 0.0)) << t.name;
+}
+
+TEST(ClusterTemplate, PairsAreBondedOrClearlyApart) {
+  // The generator's pair rules (TemplateBody defaults as used for the files): an overlap depth of
+  // 0.1-0.8 of the smaller radius, or a gap of at least 0.02 of it. Checked here on the files.
+  for (const auto& t : load_all())
+    for (std::size_t i = 0; i < t.spheres.size(); ++i)
+      for (std::size_t j = i + 1; j < t.spheres.size(); ++j) {
+        const auto& a = t.spheres[i];
+        const auto& b = t.spheres[j];
+        const double d = (a.radius + b.radius - (a.x - b.x).norm()) / std::min(a.radius, b.radius);
+        EXPECT_TRUE((d >= 0.1 - 1e-6 && d <= 0.8 + 1e-6) || d <= -0.02 + 1e-6)
+            << t.name << " spheres " << i << ", " << j << ": depth " << d << " of the smaller radius";
+      }
+}
+
+// Parallel bonds a template carries at a given size with 002's bond gap (2e-5 mm): the pairs whose
+// surfaces are within the gap, counted here from the sphere list.
+int bond_count(const ClusterTemplate& t, double size, double gap) {
+  const auto s = place_cluster(t, size, Vec3::Zero(), Quat::Identity());
+  int n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j)
+      if ((s[i].x - s[j].x).norm() - s[i].radius - s[j].radius <= gap) ++n;
+  return n;
+}
+
+TEST(ClusterTemplate, BondCountsNearTheSeedClusters) {
+  // 002: 110,469 bonds in 960 clusters, 115 per cluster. Band 100-130 (+-13 %) at any size of
+  // the chamber's grading and the PLS lumps: the templates keep non-bonded pairs apart by more
+  // than the gap, so the count does not depend on size.
+  for (const auto& t : load_all())
+    for (const double size : {0.02, 0.051, 0.1}) {
+      const int n = bond_count(t, size, 2e-8);
+      std::printf("%s at %.0f mm: %d bonds (%.2f per sphere)\n", t.name.c_str(), size * 1e3, n,
+                  static_cast<double>(n) / static_cast<double>(t.spheres.size()));
+      EXPECT_GE(n, 100) << t.name;
+      EXPECT_LE(n, 130) << t.name;
+      // A tree needs n - 1 bonds: fewer would leave a piece unbonded.
+      EXPECT_GE(n, static_cast<int>(t.spheres.size()) - 1) << t.name;
+    }
 }
 
 TEST(ClusterTemplate, DescriptorsFollowThePaperWords) {
