@@ -272,6 +272,36 @@ TEST(WallCone, TiltedAxis) {
   expect_vec(w.hi(), Vec3(2, 3, 4));
 }
 
+TEST(WallCone, RoundedTipIsASphericalCapTangentToTheSide) {
+  // ISRM platen shape: 60 degree cone (half-angle 30), spherical tip of radius R. The apex is the
+  // cap's foremost point; the cap centre sits R behind it on the axis.
+  const double half = pi / 6.0, height = 2.0, radius = height * std::tan(half), r_tip = 0.5;
+  const auto w = WallGeometry::cone(Vec3(0, 0, 0), Vec3(0, 0, 1), radius, height, true, r_tip);
+  EXPECT_EQ(w.feature_count(), 26u);  // 24 cap segments, side, base
+  const Vec3 cap(0, 0, r_tip);
+  // Straight ahead of the tip: the apex, exactly.
+  expect_one(w, Vec3(0, 0, -1.0), 1.5, Vec3(0, 0, 0), 1.0, any_feature);
+  // 20 and 45 degrees off the axis: the true sphere, to the polyline's half-segment angle of
+  // 1.25 deg (distance within (1 - cos 1.25 deg) x max(R, distance) = 2.4e-4, normal 0.022).
+  for (const double a : {20.0 * pi / 180.0, 45.0 * pi / 180.0}) {
+    const Vec3 u(std::sin(a), 0, -std::cos(a));
+    const auto t = touches(w, cap + (r_tip + 1.0) * u, 1.5);
+    ASSERT_EQ(t.size(), 1u) << a;
+    EXPECT_NEAR(t[0].distance, 1.0, 2.4e-4) << a;
+    expect_vec(t[0].normal, u, 0.022);
+  }
+  // The side is tangent to the cap at polar angle 60 degrees: a point 0.3 off the side.
+  const Vec3 tangent(r_tip * std::cos(half), 0, r_tip * (1.0 - std::sin(half)));
+  const Vec3 along(std::sin(half), 0, std::cos(half)), out(std::cos(half), 0, -std::sin(half));
+  const Vec3 on_side = tangent + 1.0 * along;
+  expect_one(w, on_side + 0.3 * out, 0.5, on_side, 0.3, 24u, 1e-12);
+  // Its base circle keeps the radius and comes R (1 / sin(half) - 1) = R nearer the apex.
+  expect_one(w, Vec3(0.2, 0, height - r_tip + 0.25), 0.3, Vec3(0.2, 0, height - r_tip), 0.25, 25u, 1e-12);
+  EXPECT_EQ(error_of([] { WallGeometry::cone(Vec3::Zero(), Vec3::UnitZ(), 0.1, 1.0, false, 1.0); }),
+            "cone: tip_radius too large for the base radius");
+  EXPECT_THROW(WallGeometry::cone(Vec3::Zero(), Vec3::UnitZ(), 1.0, 1.0, false, -0.1), std::invalid_argument);
+}
+
 // --------------------------------------------------------------------------------- cylinder
 
 TEST(WallCylinder, SideInsideOutsideRim) {
