@@ -192,10 +192,11 @@ TEST(PlsSetup, RestartAfterTheSwapIsBitIdentical) {
   const fs::path dir = fs::temp_directory_path() / "ballast_pls_restart";
   fs::remove_all(dir);
   const std::string file = std::string(BALLAST_SOURCE_DIR) + "/scenarios/calibration/pls_template1.yaml";
-  // A short, fast load: the swap ends at step 27,444; the snapshot falls in the load stage.
+  // A short, fast load: the swap ends at step 23,650 and the load at 26,804; the snapshot falls
+  // in the load stage.
   const spec::Scenario sc = load_scenario(
       file, {"stages.load.travel.distance=0.0002", "stages.load.wall_motion.top.velocity=[0,0,-0.05]",
-             "output.snapshot_every=28000", "output.progress_seconds=0"});
+             "output.snapshot_every=25000", "output.progress_seconds=0"});
   const auto positions = [](const System& sys) {
     std::vector<std::array<double, 3>> out(sys.particles.n_owned);
     for (std::size_t i = 0; i < sys.particles.n_owned; ++i) {
@@ -214,12 +215,12 @@ TEST(PlsSetup, RestartAfterTheSwapIsBitIdentical) {
     fan.add(writer);
     runner.run(fan);
   }
-  ASSERT_GT(whole.step, 28000);
+  ASSERT_GT(whole.step, 25000);
   System resumed;
   build_system(sc, resumed);
   RestoredState state;
   ResumePoint at;
-  read_restart(snapshot_step_dir(dir / "whole", 28000), 0, 1, sc, state, at);
+  read_restart(snapshot_step_dir(dir / "whole", 25000), 0, 1, sc, state, at);
   ASSERT_EQ(sc.stages[at.progress.index].name, "load");
   ASSERT_EQ(state.walls.size(), 3u);
   EXPECT_FALSE(state.walls[0].enabled);  // disc

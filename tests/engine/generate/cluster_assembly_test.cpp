@@ -135,7 +135,12 @@ TEST(ClusterAssembly, PorosityTargetFillsTheBoxToThatSolidVolume) {
   for (const auto& c : a.clusters) solid += c.volume;
   const double target = 0.2 * 0.027;
   EXPECT_GE(solid, target);
-  EXPECT_LT(solid - target, a.clusters.front().volume);  // stops at the first cluster past the target
+  // Stops at the first cluster past the target: the excess is below that (last drawn) cluster's
+  // volume, so below the largest volume. (The clusters are sorted by enclosing size, and at one
+  // size the templates differ in volume, so the first one need not be the most voluminous.)
+  double largest = 0.0;
+  for (const auto& c : a.clusters) largest = std::max(largest, c.volume);
+  EXPECT_LT(solid - target, largest);
 }
 
 TEST(ClusterAssembly, SameSeedSameAssemblyOtherSeedAnother) {
