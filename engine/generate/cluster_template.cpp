@@ -400,7 +400,7 @@ ClusterTemplate generate_template(const TemplateBody& body) {
       const double r = need_small ? (admissible(cand[c], r_min) ? r_min : 0.0) : largest_radius(cand[c], cand_r[c]);
       if (r <= 0.0) continue;
       const int added = bonds_with_chosen(cand[c], r);
-      const int miss = body.target_bonds > 0 ? std::max(0, std::abs(added - want)) : 0;
+      const int miss = body.target_bonds > 0 ? std::abs(added - want) : 0;
       if (miss > best_miss) continue;
       const int g = gain(cand[c], r);
       if (miss < best_miss || g > best_gain) {

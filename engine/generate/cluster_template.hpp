@@ -91,8 +91,9 @@ struct TemplateBody {
   double min_overlap = 0.1;
   double clearance = 0.02;
   // Bonds (overlapping pairs) wanted in the whole cluster; 0 = no target. Each sphere is then
-  // chosen among the candidates adding the number of bonds that keeps the running count on
-  // target_bonds * (spheres so far - 1) / (sphere_count - 1), and by volume gain among those.
+  // chosen among the candidates whose new bonds bring the running count closest to
+  // target_bonds * (spheres so far - 1) / (sphere_count - 1) (at least one new bond), and by
+  // volume gain among those; the last sphere closes the count on target_bonds where it can.
   int target_bonds = 0;
 };
 
@@ -101,10 +102,9 @@ struct TemplateBody {
 /// shrunk (not below r_max / ratio) until every pair with the chosen spheres obeys the pair rules
 /// of TemplateBody; spheres are chosen greedily by how much uncovered body volume they add, and
 /// each must overlap one already chosen by at least min_overlap, so the cluster is one connected
-/// piece (parallel bonds join every sphere). Capping the overlap keeps each sphere to a few
-/// neighbours (few bonds, as 002's clusters). The last sphere is forced to r_max / ratio if no
-/// smaller one was chosen, so the ratio is exact. The result is normalised to a unit enclosing
-/// sphere.
+/// piece (parallel bonds join every sphere). With target_bonds the cluster carries about that
+/// many bonds (002's clusters: 115). The last sphere is forced to r_max / ratio if no smaller one
+/// was chosen, so the ratio is exact. The result is normalised to a unit enclosing sphere.
 ClusterTemplate generate_template(const TemplateBody& body);
 
 }  // namespace ballast
