@@ -4,8 +4,8 @@
 name: pls_template3
 seed: 1
 domain: {lo: [-0.05, -0.05, -0.03], hi: [0.05, 0.05, 0.07]}
-# No gravity: the lump is held between the platens, not resting on them. Its weight (1.6 N,
-# the sum of its overlapping spheres) is below 0.1 % of the peak load; without it the
+# No gravity: the lump is held between the platens, not resting on them. Its weight (0.55 N,
+# the sum of its overlapping spheres) is 0.03 % of the peak load; without it the
 # lump cannot topple off the disc while the upper cone seats.
 gravity: [0, 0, 0]
 timestep: {safety: 0.8}
@@ -32,14 +32,14 @@ particles:
      orientation: rest, rotation_deg: [12.3149, 9.9771, 0], center: [-0.004716, 0.010147, 0.012419]}
 walls:
   - {name: disc, material: platen, type: disc, center: [0, 0, 0], axis: [0, 0, 1], radius: 0.04}
-  # ISRM point-load platens: 60-degree cones (half-angle 30 deg), tips on the loading axis. The top
-  # tip starts 0.2 mm above the sphere under it (at z = 19.088 mm; other spheres reach
-  # z = 23.867 mm, outside the cone).
-  - {name: top, material: platen, type: cone, apex: [0, 0, 0.019288], axis: [0, 0, 1], radius: 0.011547, tip_radius: 0.005,
-     height: 0.02}
+  # ISRM point-load platens: 60-degree cones (half-angle 30 deg) with 5 mm spherical tips, tips on
+  # the loading axis. The top tip starts 0.2 mm above the sphere under it (at z = 19.088 mm; other
+  # spheres reach z = 23.867 mm, outside the cone).
+  - {name: top, material: platen, type: cone, apex: [0, 0, 0.019288], axis: [0, 0, 1], radius: 0.011547,
+     height: 0.02, tip_radius: 0.005}
   # The cone that replaces the disc, tip where the disc was: off until the swap.
-  - {name: bottom, material: platen, type: cone, apex: [0, 0, 0], axis: [0, 0, -1], radius: 0.011547, tip_radius: 0.005,
-     height: 0.02, enabled: false}
+  - {name: bottom, material: platen, type: cone, apex: [0, 0, 0], axis: [0, 0, -1], radius: 0.011547,
+     height: 0.02, tip_radius: 0.005, enabled: false}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
   # The upper cone comes down until it holds the lump with a small seating force.
