@@ -28,6 +28,8 @@ struct LoopParameter {
   bool log = false;
   std::optional<double> start;
   double off = 0.0;       ///< effects only: the value that switches the effect off
+  /// Keys that move with this one: key = ratio x value (e.g. cohesion with tensile strength).
+  std::vector<std::pair<std::string, double>> tied;
 };
 
 /// A candidate effect: a model extension with its own parameters, documented signature.
@@ -39,10 +41,11 @@ struct LoopEffect {
   std::vector<std::string> overrides;  ///< extra fixed overrides that enable it (e.g. a model switch)
 };
 
-/// Binds a data condition to a scenario value: key = offset + scale * condition.
+/// Binds a data condition to a scenario value: key = offset + scale * condition^power
+/// (power -1: a duration of so many periods of a frequency).
 struct LoopBinding {
   std::string condition, key;
-  double scale = 1.0, offset = 0.0;
+  double scale = 1.0, offset = 0.0, power = 1.0;
 };
 
 /// What is compared with the data: a column of measure.csv against another, or a metric.
@@ -52,10 +55,17 @@ struct LoopObservable {
   double x_scale = 1.0, y_scale = 1.0;     ///< simulation units -> data units
 };
 
+/// `path` with every `{name}` replaced by the value of condition `name` (integers without a
+/// decimal point); throws std::invalid_argument for a name that is not a condition.
+std::string scenario_for(const std::string& path, const std::vector<std::string>& condition_names,
+                         const std::vector<double>& conditions);
+
 /// The whole loop definition (parsed from LOOP.yaml by read_loop_config).
 struct LoopConfig {
   std::string file;
-  std::string scenario;                      ///< template scenario, path resolved
+  /// Template scenario, path resolved; `{name}` in it is replaced by the curve's value of
+  /// condition `name` (one scenario file per condition value, e.g. pls_template{template}.yaml).
+  std::string scenario;
   std::vector<std::string> overrides;        ///< fixed overrides (e.g. a reduced specimen)
   std::string data;                          ///< CSV path, resolved
   DataSelection selection;
