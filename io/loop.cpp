@@ -437,6 +437,11 @@ LoopResult run_loop(const LoopConfig& config, const MeasuredData& measured, cons
   if (log) log("loop: calibrating the declared model (" + std::to_string(config.parameters.size()) + " parameters) on " +
                std::to_string(driver.train().size()) + " curves");
   out.base = driver.calibrate(base, start);
+  // The model as the user declared it (start values; the optimiser ran them first, so cached).
+  out.as_declared.name = "as declared (start values)";
+  out.as_declared.parameters = config.parameters;
+  out.as_declared.values = start;
+  driver.summarise(base, out.as_declared);
   const Eigen::VectorXd base_r = driver.residuals(base, out.base.values, driver.train());
   const Eigen::MatrixXd base_sens = -driver.last_jacobian();
 

@@ -112,6 +112,7 @@ struct LoopModel {
 /// The outcome of the loop.
 struct LoopResult {
   MeasuredData data;
+  LoopModel as_declared;              ///< the declared model at its start values, not calibrated
   LoopModel base;
   std::vector<EffectScore> ranking;   ///< every candidate, best first
   std::vector<LoopModel> candidates;  ///< the recalibrated ones

@@ -36,6 +36,7 @@ void model_table(std::ostream& md, const LoopResult& r) {
        << (m.n_holdout ? g(m.rms_holdout) : std::string("-")) << " | " << g(m.bic, 6) << " | "
        << (m.train_diagnosis.structured ? "yes" : "no") << " |\n";
   };
+  if (r.as_declared.values.size() > 0) row(r.as_declared, false);
   row(r.base, r.chosen < 0);
   for (std::size_t c = 0; c < r.candidates.size(); ++c) row(r.candidates[c], static_cast<int>(c) == r.chosen);
 }
@@ -114,6 +115,7 @@ void write_loop_report(const std::string& dir, const LoopConfig& config, const L
      << r.data.x_name << "; scenario `" << config.scenario << "`; " << r.simulations << " simulations.\n\n";
   md << "## Error before and after\n\n";
   model_table(md, r);
+  md << "\nThe first row is the declared model at its start values; `base` is the same model calibrated.\n";
   md << "\nSelection: " << r.criterion << ".\n\n";
   md << "## Residual of the declared model\n\n";
   const auto findings = r.base.train_diagnosis.findings();

@@ -47,14 +47,20 @@ stages:
     max_steps: 4000
     local_damping: 0.7
     gravity: [0, 0, -490.5]
+  # The sleeper comes down onto the settled pile under a 2 kPa servo (about its weight): seated
+  # before the push, whatever the pile's height.
+  - name: seat
+    steps: 7000
+    local_damping: 0.7
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
     solve_ratio: 2.0e-3
     max_steps: 1000
     local_damping: 0.7
+  # 12 mm at 0.5 m/s: the loose pile of two dozen stones needs that much to carry load.
   - name: monotonic
-    steps: 500
+    steps: 4000
     wall_motion:
       sleeper: {type: velocity, velocity: [0, 0, -0.5]}
   - name: preload
