@@ -199,7 +199,9 @@ class Evaluator {
     if (!file.empty() && comm_.rank() == 0) {
       std::ofstream out(file);
       out << (s.ok ? "ok" : "failed") << "\n";
-      out.precision(12);
+      // Round-trip precision: a loop answered from this cache must take the same path as the
+      // loop that wrote it (12 digits made a rerun's optimiser wander off after a few steps).
+      out.precision(17);
       for (std::size_t i = 0; i < s.x.size(); ++i) out << s.x[i] << "," << s.y[i] << "\n";
     }
     return s;

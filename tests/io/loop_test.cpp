@@ -117,6 +117,14 @@ TEST(Loop, NamesTheHiddenStiffeningAndBringsTheErrorToTheNoise) {
   EXPECT_FALSE(m.train_diagnosis.structured);
   write_loop_report(f.dir.string(), read_loop_config(f.loop), r);
   EXPECT_TRUE(std::filesystem::exists(f.dir / "loop.md"));
+  // A rerun on the same cache simulates nothing and takes the same path to the same numbers (the
+  // cache keeps every digit of what it stores).
+  EXPECT_GT(r.simulations, 0);
+  const LoopResult again = run_case(f);
+  EXPECT_EQ(again.simulations, 0);
+  EXPECT_EQ(again.chosen_model().name, m.name);
+  EXPECT_EQ(again.chosen_model().values, m.values);
+  EXPECT_EQ(again.base.chi2_train, r.base.chi2_train);
   std::filesystem::remove_all(f.dir);
 }
 
