@@ -140,7 +140,9 @@ void write_loop_report(const std::string& dir, const LoopConfig& config, const L
   if (r.chosen >= 0) {
     md << "\nIts residual: ";
     const auto after = chosen.train_diagnosis.findings();
-    md << (after.empty() ? "no structure left (noise at the stated uncertainty).\n" : "still structured:\n");
+    md << (after.empty()                            ? "no structure left (noise at the stated uncertainty).\n"
+           : chosen.train_diagnosis.structured ? "still structured:\n"
+                                                : "no structure left, but above the stated uncertainty:\n");
     for (const auto& f : after) md << "- " << f << "\n";
   }
   md << "\n## Per curve\n\n";
