@@ -70,11 +70,13 @@ stages:
     solve_ratio: 1.0e-3
     max_steps: 20000
     local_damping: 0.7
-  # Seat the sleeper at 10 kPa before loading: the ballast may still be creeping down.
+  # Seat the sleeper at 10 kPa before loading, wherever the settled pile's top is (up to 80 mm
+  # below where the pour left it: the current, lighter stones settle lower than the sleeper's
+  # pour servo follows them).
   - name: seat
-    steps: 3000
+    steps: 8000
     wall_motion:
-      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 0.2}
+      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 1.0}
   # Monotonic loading: 45 mm at 0.02 m/s in scaled time (the seed's 0.02 mm/s is real time); the
   # inertia number this gives is in the README.
   - name: monotonic
