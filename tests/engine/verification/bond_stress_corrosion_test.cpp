@@ -45,15 +45,7 @@ double hold(double force, double threshold, double t_max) {
   law.psc_exponent = beta2;
   law.psc_threshold = threshold;
   sys.laws.set_bond(mat, mat, law);
-  sys.settings.dt = dt;
-  sys.settings.skin = 0.1 * r;
-  const double m = ball_mass(2650.0, r);
-  sys.particles.add(1, Vec3(0.5, 0.5, 0.5), r, m, mat, 1);
-  sys.particles.add(2, Vec3(0.5 + 2.0 * r, 0.5, 0.5), r, m, mat, 1);
-  sys.particles.fixity[0] = fix_all;
-  sys.particles.fixity[1] = fix_all;
-  sys.initialize();
-  EXPECT_EQ(sys.install_bonds(), 1);
+  EXPECT_EQ(add_held_bonded_pair(sys, mat, 2650.0, r, dt), 1);
   sys.bonds.state[0].fn = force;  // tension, held: the spheres do not move
   const auto steps = static_cast<std::int64_t>(t_max / dt);
   for (std::int64_t k = 0; k < steps; ++k) {

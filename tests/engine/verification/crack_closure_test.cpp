@@ -51,15 +51,7 @@ TEST(CrackClosure, CompressionFollowsTheIntegratedClosureLaw) {
   law.crack_density = d0;
   law.closure_strain = eps_c;
   sys.laws.set_bond(mat, mat, law);  // no contact law: the bond's own force is measured
-  sys.settings.dt = dt;
-  sys.settings.skin = 0.1 * r;
-  const double m = ball_mass(2650.0, r);
-  sys.particles.add(1, Vec3(0.5, 0.5, 0.5), r, m, mat, 1);
-  sys.particles.add(2, Vec3(0.5 + 2.0 * r, 0.5, 0.5), r, m, mat, 1);
-  sys.particles.fixity[0] = fix_all;
-  sys.particles.fixity[1] = fix_all;
-  sys.initialize();
-  ASSERT_EQ(sys.install_bonds(), 1);
+  ASSERT_EQ(add_held_bonded_pair(sys, mat, 2650.0, r, dt), 1);
 
   const int steps = 2000;
   const double eps_max = 5.0 * eps_c;

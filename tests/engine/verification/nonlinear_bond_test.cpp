@@ -40,15 +40,7 @@ struct HeldPair {
   explicit HeldPair(const ParallelBondLaw& law) {
     const MaterialIndex mat = sys.laws.add_material("hdpe", 950.0);
     sys.laws.set_bond(mat, mat, law);
-    sys.settings.dt = dt;
-    sys.settings.skin = 0.1 * r;
-    const double m = ball_mass(950.0, r);
-    sys.particles.add(1, Vec3(0.5, 0.5, 0.5), r, m, mat, 1);
-    sys.particles.add(2, Vec3(0.5 + 2.0 * r, 0.5, 0.5), r, m, mat, 1);
-    sys.particles.fixity[0] = fix_all;
-    sys.particles.fixity[1] = fix_all;
-    sys.initialize();
-    EXPECT_EQ(sys.install_bonds(), 1);
+    EXPECT_EQ(add_held_bonded_pair(sys, mat, 950.0, r, dt), 1);
   }
   /// Moves sphere 2 by `n` steps of du (signed) each.
   void move(int n, double du) {

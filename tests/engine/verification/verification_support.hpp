@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
@@ -124,6 +125,20 @@ inline double beta_of_restitution(double e) {
 inline void add_plane(System& sys, MaterialIndex mat, const Vec3& point, const Vec3& normal,
                       const std::string& name = "plane") {
   sys.walls.emplace_back(name, mat, WallGeometry::plane(point, normal), 0.0);
+}
+
+/// Two spheres of radius `r` touching along x at (0.5, 0.5, 0.5), both held (a test moves them
+/// by velocity), bonded with the material's bond law (set it first); returns the bonds installed.
+inline std::int64_t add_held_bonded_pair(System& sys, MaterialIndex mat, double density, double r, double dt) {
+  sys.settings.dt = dt;
+  sys.settings.skin = 0.1 * r;
+  const double m = ball_mass(density, r);
+  sys.particles.add(1, Vec3(0.5, 0.5, 0.5), r, m, mat, 1);
+  sys.particles.add(2, Vec3(0.5 + 2.0 * r, 0.5, 0.5), r, m, mat, 1);
+  sys.particles.fixity[0] = fix_all;
+  sys.particles.fixity[1] = fix_all;
+  sys.initialize();
+  return sys.install_bonds();
 }
 
 }  // namespace ballast::verification
