@@ -754,7 +754,7 @@ void read_stage_groups(const MapReader& m, Names& names, spec::Stage& st) {
 spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
                        std::vector<std::string>& stage_names) {
   m.allow({"name", "steps", "duration", "solve_ratio", "travel", "max_steps", "wall_motion",
-           "enable_walls", "disable_walls", "install_bonds", "zero_velocities", "local_damping", "gravity",
+           "enable_walls", "disable_walls", "install_bonds", "zero_velocities", "local_damping", "viscous_damping", "gravity",
            "trim", "groups", "rotation_fixed", "group_motion"},
           "a stage");
   spec::Stage st;
@@ -796,6 +796,7 @@ spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
     m.fail("install_bonds", "install_bonds is true but the scenario defines no bonds");
   st.zero_velocities = m.boolean_or("zero_velocities", false);
   st.local_damping = m.opt_number("local_damping", Range::fraction_open, "");
+  st.viscous_damping = m.number_or("viscous_damping", Range::non_negative, "1/s", 0.0);
   if (m.has("gravity")) st.gravity = m.vec3("gravity", "m/s^2");
   if (m.has("trim")) st.trim = read_trim(MapReader(m.ctx(), m.at("trim"), m.path("trim")));
   read_stage_groups(m, names, st);
@@ -834,11 +835,14 @@ void read_timestep(const MapReader& top, spec::Scenario& s) {
 void read_mass_scaling(const MapReader& top, spec::Scenario& s) {
   if (!top.has("mass_scaling")) return;
   const MapReader m(top.ctx(), top.at("mass_scaling"), top.path("mass_scaling"));
-  m.allow({"factor", "target_step"}, "mass scaling");
+  m.allow({"factor", "target_step", "rescale_every"}, "mass scaling");
   if (m.has("factor") && m.has("target_step"))
     m.fail("target_step", "give either a factor or a target_step, not both");
   s.mass_scaling.factor = m.number_or("factor", Range::positive, "", 1.0);
   s.mass_scaling.target_step = m.opt_number("target_step", Range::positive, "s");
+  s.mass_scaling.rescale_every = m.integer_or("rescale_every", 1, s.mass_scaling.rescale_every);
+  if (m.has("rescale_every") && !s.mass_scaling.target_step)
+    m.fail("rescale_every", "rescale_every needs a target_step (a uniform factor is applied once)");
 }
 
 void read_decomposition(const MapReader& top, spec::Scenario& s) {

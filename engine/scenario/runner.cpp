@@ -80,6 +80,7 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/
   if (stage.install_bonds) system_.install_bonds();
   apply_group_actions(stage, true);
   system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
+  system_.settings.viscous_damping = stage.viscous_damping;
   system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
   for (const auto& [name, motion] : stage.wall_motion) {
     Wall& w = wall_named(name, stage.name);
@@ -133,6 +134,7 @@ void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, co
       // velocities are replayed from the stages so far (prescribed displacements restart at 0).
       for (std::size_t k = 0; k <= s; ++k) apply_group_actions(scenario_.stages[k], false);
       system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
+      system_.settings.viscous_damping = stage.viscous_damping;
       system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
       prog.steps = at->progress.steps;
       prog.start_time = at->progress.start_time;
@@ -158,7 +160,7 @@ void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, co
       if (met) break;
       if (stage.max_steps > 0 && prog.steps >= stage.max_steps) break;
 
-      if (scenario_.mass_scaling.target_step && prog.steps > 0 && prog.steps % rescale_interval == 0)
+      if (scenario_.mass_scaling.target_step && prog.steps > 0 && prog.steps % scenario_.mass_scaling.rescale_every == 0)
         choose_timestep(&stage);
       // Snapshots follow a forced neighbour rebuild, so a restart (which must rebuild) continues
       // with the same list as the original run: bit-identical at the same rank count.

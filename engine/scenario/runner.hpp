@@ -68,8 +68,6 @@ class ScenarioRunner {
 
   /// How often (steps) the solve ratio is measured for settling stages.
   static constexpr std::int64_t ratio_interval = 10;
-  /// How often (steps) density scaling is refreshed when it targets a step.
-  static constexpr std::int64_t rescale_interval = 1000;
 
  private:
   void choose_timestep(const spec::Stage* stage);

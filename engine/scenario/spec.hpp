@@ -310,6 +310,7 @@ struct Stage {
   bool install_bonds = false;          ///< install parallel bonds when the stage starts
   bool zero_velocities = false;        ///< zero sphere velocities when the stage starts
   std::optional<double> local_damping;  ///< overrides the global value for this stage
+  double viscous_damping = 0.0;         ///< settling aid for this stage, 1/s (StepSettings)
   std::optional<Vec3> gravity;          ///< overrides gravity for this stage
   /// Start actions, in this order: trim, define groups, fix rotation, group motions.
   std::optional<TrimRegion> trim;       ///< delete spheres whose centre lies outside (before bonds)
@@ -345,6 +346,8 @@ struct Timestep {
 struct MassScaling {
   double factor = 1.0;                ///< uniform multiplier of inertial mass and inertia
   std::optional<double> target_step;  ///< or: scale each sphere so its critical step is this, s
+  /// Steps between re-scalings with target_step: new contacts stiffen a sphere in between.
+  std::int64_t rescale_every = 1000;
 };
 
 /// A porosity measurement sphere (PFC `measure`).

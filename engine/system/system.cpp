@@ -50,6 +50,26 @@ void damp_sphere(Particles& p, std::size_t i, double alpha, double& dissipated) 
   }
 }
 
+// Viscous damping against the sphere's own velocity (inertial mass, so the decay rate is the
+// same for every sphere); fixed components are not damped, as in damp_sphere.
+void damp_viscous(Particles& p, std::size_t i, double rate, double& dissipated) {
+  const std::uint8_t fix = p.fixity[i];
+  const double c_tran = rate / p.inv_mass[i];
+  const double c_rot = rate / p.inv_inertia[i];
+  for (int k = 0; k < 3; ++k) {
+    if (!(fix & (1u << k))) {
+      const double fd = -c_tran * p.v[i][k];
+      p.f[i][k] += fd;
+      dissipated -= fd * p.v[i][k];
+    }
+    if (!(fix & (8u << k))) {
+      const double td = -c_rot * p.w[i][k];
+      p.t[i][k] += td;
+      dissipated -= td * p.w[i][k];
+    }
+  }
+}
+
 // The pair loops read std::vector<Vec3> as one flat array of doubles (component c of entry i
 // at 3 i + c): Eigen's fixed 3-vector is three unpadded doubles.
 static_assert(sizeof(Vec3) == 3 * sizeof(double) && alignof(Vec3) == alignof(double));
@@ -775,6 +795,7 @@ void System::damp_and_second_half_kick() {
   Particles& p = particles;
   const double half = 0.5 * settings.dt;
   const double alpha = settings.local_damping;
+  const double viscous = settings.viscous_damping;
   double unbalanced = 0.0;
   std::int64_t free_count = 0;
   double dissipated = 0.0;
@@ -786,6 +807,7 @@ void System::damp_and_second_half_kick() {
       ++free_count;
     }
     if (alpha > 0.0) damp_sphere(p, i, alpha, dissipated);
+    if (viscous > 0.0) damp_viscous(p, i, viscous, dissipated);
     if (fix == 0) [[likely]] {
       p.v[i] += (half * p.inv_mass[i]) * p.f[i];
       p.w[i] += (half * p.inv_inertia[i]) * p.t[i];
@@ -795,7 +817,7 @@ void System::damp_and_second_half_kick() {
   }
   unbalanced_sum_ = unbalanced;
   unbalanced_count_ = free_count;
-  if (alpha > 0.0) energy.local_damping += dissipated * settings.dt;
+  if (alpha > 0.0 || viscous > 0.0) energy.local_damping += dissipated * settings.dt;
 }
 
 }  // namespace ballast

@@ -79,6 +79,10 @@ struct StepSettings {
   double dt = 0.0;              ///< s
   Vec3 gravity = Vec3::Zero();  ///< m/s^2
   double local_damping = 0.0;   ///< alpha
+  /// Viscous (absolute-velocity) damping rate, 1/s: F = -rate m v, T = -rate I w with the
+  /// inertial masses. Local damping leaves steady motion alone (a cluster rolling on a floor,
+  /// a pile creeping at constant speed); this settling aid stops it. 0 = off.
+  double viscous_damping = 0.0;
   double skin = 0.0;            ///< m
   double sort_every = 1;       ///< reorder spheres by cell every this many rebuilds (0 = never)
 };
