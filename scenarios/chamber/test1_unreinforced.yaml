@@ -58,36 +58,42 @@ stages:
   # Settle under gravity. Density scaling slows a free fall by the sphere's mass factor (weights
   # keep their physical mass), so the pour runs at 10 g, which gives about the physical fall in
   # scaled time; then the ballast relaxes at 1 g. The sleeper follows the ballast down with a 2 kPa
-  # seating pressure (about a sleeper's weight), so it is seated when the ballast comes to rest.
+  # seating pressure (about a sleeper's weight).
+  # Preparation uses viscous damping, not local damping: local damping resists a slowly creeping
+  # pile with a force proportional to the bonds' vibration and held it up (floor force ~60 % of the
+  # weight, no rest after 60,000 steps; README "Settling"). With viscous damping the floor carries
+  # the weight and the kinetic energy falls by three orders. The solve ratio stays above 0.1 even at
+  # rest (undamped bond vibration enters it), so these stages run a fixed number of steps.
   - name: pour
-    solve_ratio: 5.0e-3
-    max_steps: 30000
-    local_damping: 0.7
+    steps: 25000
+    local_damping: 0.0
+    viscous_damping: 20.0
     gravity: [0, 0, -98.1]
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
-    solve_ratio: 1.0e-3
-    max_steps: 20000
-    local_damping: 0.7
-  # Seat the sleeper at 10 kPa before loading, wherever the settled pile's top is (up to 80 mm
-  # below where the pour left it: the current, lighter stones settle lower than the sleeper's
-  # pour servo follows them).
+    steps: 15000
+    local_damping: 0.0
+    viscous_damping: 20.0
+  # Seat the sleeper at 10 kPa before loading, wherever the settled pile's top is.
   - name: seat
     steps: 8000
+    local_damping: 0.0
+    viscous_damping: 20.0
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 1.0}
-  # Monotonic loading: 45 mm at 0.02 m/s in scaled time (the seed's 0.02 mm/s is real time); the
-  # inertia number this gives is in the README.
+  # Monotonic loading: 45 mm at 0.04 m/s in scaled time (the seed's 0.02 mm/s is real time), with
+  # Table 1's damping read as local damping 0.5 (as in the calibration); the inertia number this
+  # gives is in the README.
   - name: monotonic
     travel: {wall: sleeper, distance: 0.045}
     wall_motion:
-      sleeper: {type: velocity, velocity: [0, 0, -0.02]}
+      sleeper: {type: velocity, velocity: [0, 0, -0.04]}
 output:
   directory: out/chamber_test1
-  timeseries_every: 1000
+  timeseries_every: 500
   progress_seconds: 30
-  snapshot_every: 5000
+  snapshot_every: 25000
   # Six 300 mm measurement spheres, evenly spread (3 x 2) at mid-depth of a 300 mm layer, as the
   # seed; they reach past the walls and the surface, where PFC counts empty space as void.
   porosity_spheres:
