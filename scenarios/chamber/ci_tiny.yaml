@@ -42,22 +42,26 @@ walls:
 stages:
   - {name: bond, steps: 1, install_bonds: true}
   # Poured at 50 g (the scaled masses fall slowly; a smoke test, not physics), relaxed at 1 g.
+  # Preparation with viscous damping, not local damping (test1_unreinforced.yaml, README "Settling").
   - name: pour
     solve_ratio: 1.0e-2
     max_steps: 4000
-    local_damping: 0.7
+    local_damping: 0.0
+    viscous_damping: 20.0
     gravity: [0, 0, -490.5]
   # The sleeper comes down onto the settled pile under a 2 kPa servo (about its weight): seated
   # before the push, whatever the pile's height.
   - name: seat
     steps: 7000
-    local_damping: 0.7
+    local_damping: 0.0
+    viscous_damping: 20.0
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
     solve_ratio: 2.0e-3
     max_steps: 1000
-    local_damping: 0.7
+    local_damping: 0.0
+    viscous_damping: 20.0
   # 12 mm at 0.5 m/s: the loose pile of two dozen stones needs that much to carry load.
   - name: monotonic
     steps: 4000

@@ -1,6 +1,6 @@
 # Reduced ballast chamber for the nightly regression and CI: Test 1's setup at two thirds of the
 # plan size (300 x 233 mm, a 167 mm sleeper) with fewer, larger clusters (the Table 8 grading
-# times 1.5: 40-87 mm), ~100 clusters, ~200 mm deep; a short monotonic push, then a few cycles.
+# times 1.5: 40-87 mm), ~100 clusters, ~200 mm deep; a 10 mm monotonic push, then a few cycles.
 # Everything else as scenarios/chamber/test1_unreinforced.yaml (see README.md there).
 name: chamber_reduced_unreinforced
 seed: 2
@@ -42,25 +42,28 @@ walls:
      area: 0.03883}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
+  # Preparation with viscous damping, not local damping (test1_unreinforced.yaml, README "Settling").
   - name: pour
-    solve_ratio: 5.0e-3
-    max_steps: 16000
-    local_damping: 0.7
+    steps: 16000
+    local_damping: 0.0
+    viscous_damping: 20.0
     gravity: [0, 0, -98.1]
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
-    solve_ratio: 1.0e-3
-    max_steps: 8000
-    local_damping: 0.7
-  # Seat the sleeper at 10 kPa before loading: the ballast may still be creeping down.
+    steps: 6000
+    local_damping: 0.0
+    viscous_damping: 20.0
+  # Seat the sleeper at 10 kPa before loading.
   - name: seat
-    steps: 2000
+    steps: 4000
+    local_damping: 0.0
+    viscous_damping: 20.0
     wall_motion:
-      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 0.2}
+      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 1.0}
   - name: monotonic
-    travel: {wall: sleeper, distance: 0.005}
-    max_steps: 12000
+    travel: {wall: sleeper, distance: 0.010}
+    max_steps: 30000
     wall_motion:
       sleeper: {type: velocity, velocity: [0, 0, -0.04]}
   - name: preload
