@@ -459,9 +459,47 @@ spec::ClusterAssemblySource read_clusters(const MapReader& m) {
   return src;
 }
 
+// A geocell pocket (engine/generate/geocell_pocket.hpp); defaults are seed 002's junction.
+spec::GeocellPocketSource read_geocell_pocket(const MapReader& m, const Names& names) {
+  spec::GeocellPocketSource src;
+  src.junction_material = read_reference(m.ctx(), m.at("junction_material"), m.path("junction_material"),
+                                         names.materials, "material");
+  src.center = m.vec3("center", "m");
+  src.length = m.number("length", Range::positive, "m");
+  src.width = m.number("width", Range::positive, "m");
+  src.height = m.number("height", Range::positive, "m");
+  src.sphere_radius = m.number("sphere_radius", Range::positive, "m");
+  src.wall_thickness = m.number("wall_thickness", Range::positive, "m");
+  src.junction_length = m.number_or("junction_length", Range::non_negative, "m", 10.5e-3);
+  src.junction_thickness = m.number_or("junction_thickness", Range::positive, "m", 4.0e-3);
+  src.shape_exponent = m.number_or("shape_exponent", Range::positive, "", 1.5);
+  src.spacing = m.number_or("spacing", Range::positive, "m", 1.9 * src.sphere_radius);
+  src.body = m.integer_or("body", 0, -1);
+  const double r = src.sphere_radius;
+  if (src.wall_thickness < 2.0 * r)
+    m.fail("wall_thickness", "expected at least 2 * sphere_radius = " + std::to_string(2.0 * r) +
+                                 " m: the wall is a monolayer of spheres of that diameter");
+  if (src.junction_thickness < src.wall_thickness)
+    m.fail("junction_thickness", "expected at least wall_thickness (" + std::to_string(src.wall_thickness) + " m)");
+  if (src.height < 2.0 * r) m.fail("height", "expected at least 2 * sphere_radius: one ring of spheres");
+  if (std::min(src.length, src.width) < 10.0 * r)
+    m.fail(src.length < src.width ? "length" : "width", "expected at least 10 * sphere_radius");
+  if (src.shape_exponent < 1.0)
+    m.fail("shape_exponent", "expected p >= 1 (1 a diamond, 2 an ellipse; below 1 the outline is concave)");
+  if (!(src.spacing > 2.0 * r / std::sqrt(3.0) && src.spacing < 2.0 * r))
+    m.fail("spacing", "expected a centre distance in (2 r / sqrt(3), 2 r) = (" + std::to_string(2.0 * r / std::sqrt(3.0)) +
+                          ", " + std::to_string(2.0 * r) + ") m: neighbours overlap (and bond at gap 0), second "
+                          "neighbours do not");
+  const double chord = std::hypot(0.5 * src.length, 0.5 * src.width);
+  if (src.junction_length >= chord)
+    m.fail("junction_length", "expected less than the junction-to-junction chord " + std::to_string(chord) +
+                                  " m, so the four junction zones stay apart");
+  return src;
+}
+
 spec::ParticleSource read_source(const MapReader& m, const Names& names) {
   static const std::vector<std::string> kinds{"explicit", "lattice", "random", "lammps_data", "cluster",
-                                              "clusters"};
+                                              "clusters", "geocell_pocket"};
   const std::size_t kind = m.choice("type", kinds);
   const std::string what = "particle type '" + kinds[kind] + "'";
   switch (kind) {
@@ -488,9 +526,15 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
                "orientation", "rotation_deg", "body"},
               what);
       break;
-    default:
+    case 5:
       m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "templates", "shares", "psd",
                "size_measure", "lo", "hi", "porosity", "count", "max_attempts", "mass"},
+              what);
+      break;
+    default:
+      m.allow({"type", "material", "velocity", "angular_velocity", "fixity", "junction_material", "center", "length",
+               "width", "height", "sphere_radius", "wall_thickness", "junction_length", "junction_thickness",
+               "shape_exponent", "spacing", "body"},
               what);
   }
   spec::ParticleSource src;
@@ -506,7 +550,8 @@ spec::ParticleSource read_source(const MapReader& m, const Names& names) {
     case 2: src.kind = read_random(m); break;
     case 3: src.kind = read_lammps(m, names); break;
     case 4: src.kind = read_cluster(m); break;
-    default: src.kind = read_clusters(m);
+    case 5: src.kind = read_clusters(m); break;
+    default: src.kind = read_geocell_pocket(m, names);
   }
   return src;
 }

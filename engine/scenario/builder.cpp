@@ -2,6 +2,7 @@
 
 #include "engine/generate/cluster_assembly.hpp"
 #include "engine/generate/cluster_template.hpp"
+#include "engine/generate/geocell_pocket.hpp"
 #include "engine/generate/packing.hpp"
 #include "engine/walls/stl_reader.hpp"
 
@@ -150,6 +151,25 @@ ClusterAssembly build_assembly(const spec::ClusterAssemblySource& s, std::mt1993
   }
 }
 
+GeocellPocket build_pocket(const spec::GeocellPocketSource& s, const std::string& key) {
+  GeocellPocketRequest req;
+  req.center = s.center;
+  req.length = s.length;
+  req.width = s.width;
+  req.height = s.height;
+  req.sphere_radius = s.sphere_radius;
+  req.wall_thickness = s.wall_thickness;
+  req.junction_length = s.junction_length;
+  req.junction_thickness = s.junction_thickness;
+  req.shape_exponent = s.shape_exponent;
+  req.spacing = s.spacing;
+  try {
+    return generate_geocell_pocket(req);
+  } catch (const std::exception& e) {
+    fail(key, e.what());
+  }
+}
+
 }  // namespace
 
 WallGeometry make_geometry(const spec::WallGeometry& geometry) {
@@ -230,6 +250,7 @@ void build_system(const spec::Scenario& sc, System& sys) {
     if (const auto* e = std::get_if<spec::ExplicitSource>(&src.kind))
       for (const auto& sphere : e->spheres) next_body = std::max(next_body, sphere.body + 1);
     if (const auto* c = std::get_if<spec::ClusterSource>(&src.kind)) next_body = std::max(next_body, c->body + 1);
+    if (const auto* g = std::get_if<spec::GeocellPocketSource>(&src.kind)) next_body = std::max(next_body, g->body + 1);
   }
   auto add_sphere = [&](const Vec3& x, double r, MaterialIndex mat, BodyId body, const spec::SphereState& st,
                         const std::string& key, double mass_factor = 1.0) {
@@ -282,6 +303,14 @@ void build_system(const spec::Scenario& sc, System& sys) {
                   add_sphere(a.spheres[i].x, a.spheres[i].radius, mat, body, src.state, key,
                              s.union_mass ? c.fill : 1.0);
               }
+            } else if constexpr (std::is_same_v<S, spec::GeocellPocketSource>) {
+              const MaterialIndex seam = material_index(sys, s.junction_material, key + ".junction_material");
+              const GeocellPocket pocket = build_pocket(s, key);
+              // One body: the pocket's bonds install under same_body_only and are told apart by it.
+              const BodyId body = s.body >= 0 ? s.body : next_body++;
+              for (std::size_t i = 0; i < pocket.spheres.size(); ++i)
+                add_sphere(pocket.spheres[i].x, pocket.spheres[i].radius, pocket.junction[i] ? seam : mat, body,
+                           src.state, key);
             } else if constexpr (std::is_same_v<S, spec::LatticeSource>) {
               const auto seeds = s.kind == spec::LatticeSource::Kind::cubic
                                      ? cubic_lattice(s.lo, s.hi, s.radius, s.spacing)

@@ -176,12 +176,30 @@ struct ClusterAssemblySource {
   bool union_mass = true;
 };
 
+/// A single geocell pocket (seed 002): a closed wall of bonded spheres around a superellipse plan
+/// outline, with four junction zones of a second material (engine/generate/geocell_pocket.hpp).
+/// All its spheres share one body ID (a new one unless `body` is given).
+struct GeocellPocketSource {
+  std::string junction_material;   ///< material of the spheres in the junction zones
+  Vec3 center = Vec3::Zero();      ///< plan centre x, y; z = bottom edge of the wall, m
+  double length = 0.0;             ///< along x, m
+  double width = 0.0;              ///< along y, m
+  double height = 0.0;             ///< along z, m
+  double sphere_radius = 0.0;      ///< m
+  double wall_thickness = 0.0;     ///< m
+  double junction_length = 0.0;    ///< extent of a junction zone along the wall, m
+  double junction_thickness = 0.0; ///< m
+  double shape_exponent = 1.5;     ///< p of |x/a|^p + |y/b|^p = 1
+  double spacing = 0.0;            ///< centre distance in the wall, m (0: 1.9 sphere_radius)
+  BodyId body = -1;
+};
+
 /// A source of spheres of one material.
 struct ParticleSource {
   std::string material;  ///< ignored by LammpsDataSource (it maps types)
   SphereState state;
   std::variant<ExplicitSource, LatticeSource, RandomSource, LammpsDataSource, ClusterSource,
-               ClusterAssemblySource>
+               ClusterAssemblySource, GeocellPocketSource>
       kind;
 };
 
