@@ -52,6 +52,7 @@ walls:
   - {name: floor, material: chamber, type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
-  # Standing under its own weight: 20 ms, several sound crossings of the 100 mm wall.
-  - {name: stand, duration: 0.02}
+  # Standing under its own weight for 4 ms: about ten crossings of the 100 mm wall by a
+  # compression wave (sqrt(E/rho) ~ 250 m/s with the strip's 58 MPa); 3,200 steps of 1.26 us.
+  - {name: stand, duration: 0.004}
 output: {directory: out/geocell_pocket, timeseries_every: 500, progress_seconds: 10}
