@@ -51,19 +51,24 @@ std::string duration_text(double s) {
 
 }  // namespace
 
+std::vector<std::string> timeseries_columns(const std::vector<std::string>& wall_names, std::size_t porosity_columns) {
+  std::vector<std::string> out = {"step", "time", "stage", "dt", "kinetic", "potential", "contact_strain",
+                                  "bond_strain", "slip_dissipated", "dashpot_dissipated", "damping_dissipated",
+                                  "wall_work", "spheres", "contacts", "wall_contacts", "bonds_intact",
+                                  "bonds_broken", "solve_ratio"};
+  for (const auto& n : wall_names)
+    for (const char* q : {"fx", "fy", "fz", "dx", "dy", "dz", "vx", "vy", "vz", "stress"}) out.push_back(n + "_" + q);
+  for (std::size_t k = 0; k < porosity_columns; ++k) out.push_back("porosity_" + std::to_string(k));
+  if (porosity_columns > 0) out.push_back("porosity_mean");
+  return out;
+}
+
 TimeSeriesWriter::TimeSeriesWriter(const fs::path& file, const System& system, std::size_t porosity_columns)
     : out_(open_for_writing(file)), path_(file), porosity_columns_(porosity_columns) {
-  std::fprintf(out_,
-               "step,time,stage,dt,kinetic,potential,contact_strain,bond_strain,slip_dissipated,"
-               "dashpot_dissipated,damping_dissipated,wall_work,spheres,contacts,wall_contacts,"
-               "bonds_intact,bonds_broken,solve_ratio");
-  for (const auto& w : system.walls) {
-    const char* n = w.name().c_str();
-    std::fprintf(out_, ",%s_fx,%s_fy,%s_fz,%s_dx,%s_dy,%s_dz,%s_vx,%s_vy,%s_vz,%s_stress", n, n, n, n, n, n,
-                 n, n, n, n);
-  }
-  for (std::size_t k = 0; k < porosity_columns_; ++k) std::fprintf(out_, ",porosity_%zu", k);
-  if (porosity_columns_ > 0) std::fprintf(out_, ",porosity_mean");
+  std::vector<std::string> walls;
+  for (const auto& w : system.walls) walls.push_back(w.name());
+  const std::vector<std::string> columns = timeseries_columns(walls, porosity_columns_);
+  for (std::size_t k = 0; k < columns.size(); ++k) std::fprintf(out_, "%s%s", k == 0 ? "" : ",", columns[k].c_str());
   std::fputc('\n', out_);
 }
 

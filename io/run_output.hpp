@@ -8,12 +8,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace ballast::io {
 
 /// Creates `dir` for a new run. A directory that already holds files is refused (naming them)
 /// unless `overwrite` is set, so no earlier result is lost without asking.
 void prepare_output_directory(const std::filesystem::path& dir, bool overwrite);
+
+/// The time-series header: fixed columns, ten per wall (force, displacement, velocity, stress),
+/// then one per porosity sphere and their mean.
+std::vector<std::string> timeseries_columns(const std::vector<std::string>& wall_names, std::size_t porosity_columns);
 
 /// CSV writer of one row per output step: step, time, stage, energies, counts, wall state.
 class TimeSeriesWriter {

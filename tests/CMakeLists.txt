@@ -56,6 +56,16 @@ if(mpi_tests)
   endforeach()
 endif()
 
+# The chamber regression suite's CI case at 2 ranks against its stored references (the nightly
+# `reduced` case is run by hand: scenarios/chamber/README.md, "Regression suite").
+if(DEFINED mpi_launch)
+  add_test(NAME io.regress_tiny
+           COMMAND ${mpi_launch} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:ballast> regress
+                   ${PROJECT_SOURCE_DIR}/scenarios/chamber/regression.yaml --only tiny
+                   --output ${CMAKE_CURRENT_BINARY_DIR}/regress_tiny --overwrite)
+  set_tests_properties(io.regress_tiny PROPERTIES LABELS "mpi;slow" TIMEOUT 600 PROCESSORS 2)
+endif()
+
 # Snapshots end to end at 2 ranks: run, merge, Python post-processing checks, refused merges. Needs
 # a Python with h5py, numpy and matplotlib (Debian's python3-*; a pyenv python on PATH may lack them).
 set(ballast_post_python "")

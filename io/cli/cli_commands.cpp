@@ -6,6 +6,7 @@
 #include "io/calibrate.hpp"
 #include "io/cli/run_scenario.hpp"
 #include "io/loop.hpp"
+#include "io/regress.hpp"
 #include "io/input_error.hpp"
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
@@ -28,6 +29,8 @@ constexpr const char* usage_text =
     "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast calibrate CALIBRATION.yaml [--output DIR] [--overwrite] [--quiet]\n"
     "  ballast loop LOOP.yaml --output DIR [--overwrite] [--quiet]\n"
+    "  ballast regress SUITE.yaml [--output DIR] [--overwrite] [--update-references] [--only NAME]...\n"
+    "              [--quiet]\n"
     "  ballast version\n"
     "\n"
     "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
@@ -41,6 +44,11 @@ constexpr const char* usage_text =
     "  calibrate  searches the calibration file's scenario parameters to hit its measure targets;\n"
     "             every evaluation is a full run (on all ranks), cached in DIR/runs/ (a rerun with\n"
     "             --overwrite reuses them); writes DIR/calibration.csv, result.md, result.json\n"
+    "  regress    runs the suite's cases (each a scenario on all ranks, into DIR/<case>/, default\n"
+    "             DIR out/regress), compares their metrics with the stored references and writes\n"
+    "             DIR/regress.md and regress.csv; exit code 0 only if every metric is within its\n"
+    "             tolerance. --update-references rewrites the references file from this run (the\n"
+    "             only way it is written); --only runs the named case(s)\n"
     "  merge      checks the per-rank snapshots of RUN_DIR/snapshots and writes one file per step\n"
     "             (and an XDMF file for ParaView) to RUN_DIR/merged\n";
 
@@ -270,6 +278,56 @@ int run_loop_command(const std::vector<std::string>& args) {
   return 0;
 }
 
+/// `ballast regress SUITE.yaml`: every case is an in-process run on all ranks.
+int run_regress_command(const std::vector<std::string>& args) {
+  std::string file;
+  io::RegressSettings settings;
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](const char* flag) {
+      if (k + 1 >= args.size()) throw std::invalid_argument(std::string(flag) + " needs a value");
+      return args[++k];
+    };
+    if (a == "--overwrite") settings.overwrite = true;
+    else if (a == "--quiet") settings.quiet = true;
+    else if (a == "--update-references") settings.update_references = true;
+    else if (a == "--output") settings.output = value("--output");
+    else if (a == "--only") settings.only.push_back(value("--only"));
+    else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
+    else if (file.empty()) file = a;
+    else throw std::invalid_argument("more than one suite file given");
+  }
+  if (file.empty()) throw std::invalid_argument(std::string("no suite file given\n") + usage_text);
+  const mpi::MpiReducer world;
+  const io::RegressSuite suite = io::load_regress_suite(file);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const io::RegressRunner run = [](const spec::Scenario& sc, const std::string& run_dir) {
+    RunRequest req;
+    req.directory = run_dir;
+    req.overwrite = true;  // the suite's output directory was checked (or --overwrite given)
+    req.quiet = true;
+    req.stop_flag = &stop_signal;
+    return !run_scenario(sc, req).stopped;
+  };
+  const io::RegressOutcome outcome = io::run_regress(suite, settings, world, run);
+  if (outcome.stopped) {
+    std::fprintf(stderr, "ballast: regression stopped by signal\n");
+    return 130;
+  }
+  if (world.rank() == 0 && !settings.quiet) {
+    std::size_t failed = 0;
+    for (const auto& m : outcome.metrics) failed += m.pass ? 0 : 1;
+    if (outcome.references_written)
+      std::printf("regress: references written to %s (%zu metrics)\n", suite.references_file.c_str(),
+                  outcome.metrics.size());
+    else
+      std::printf("regress: %zu of %zu metrics pass -> %s/regress.md, regress.csv\n", outcome.metrics.size() - failed,
+                  outcome.metrics.size(), settings.output.c_str());
+  }
+  return outcome.all_pass() ? 0 : 1;
+}
+
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args) {
@@ -287,6 +345,7 @@ int dispatch(const std::vector<std::string>& args) {
     if (args[0] == "merge") return run_merge(args);
     if (args[0] == "calibrate") return run_calibrate(args);
     if (args[0] == "loop") return run_loop_command(args);
+    if (args[0] == "regress") return run_regress_command(args);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "ballast: %s\n", e.what());
     return 2;
