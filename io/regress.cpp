@@ -2,7 +2,7 @@
 // the report files and the regenerated references file.
 #include "io/regress.hpp"
 
-#include "build_info.hpp"
+#include "io/build_info.hpp"
 #include "io/input_error.hpp"
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
@@ -137,7 +137,7 @@ void extract_case(const RegressCase& c, const fs::path& run_dir, std::vector<Met
     r.value = std::nan("");
     try {
       auto it = tables.find(m.file);
-      if (it == tables.end()) it = tables.emplace(m.file, read_csv_table((run_dir / m.file).string())).first;
+      if (it == tables.end()) it = tables.emplace(m.file, read_csv((run_dir / m.file).string())).first;
       r.value = extract_metric(it->second, m);
     } catch (const std::exception& e) {
       r.note = e.what();

@@ -7,6 +7,7 @@
 
 #include "engine/core/comm.hpp"
 #include "engine/scenario/spec.hpp"
+#include "io/measured_data.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -101,15 +102,7 @@ References parse_references(const std::string& yaml_text, const std::string& fil
 /// The references file as text (values with 17 significant digits).
 std::string format_references(const References& references);
 
-/// A CSV file held as text cells: a header and rows.
-struct CsvTable {
-  std::string file;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-/// Reads a comma-separated file with a header line; throws std::runtime_error naming it.
-CsvTable read_csv_table(const std::string& path);
-/// The metric's value from a table of its file: the column over the stage's rows, reduced, minus
+/// The metric's value from a table of its file (read_csv, io/measured_data.hpp): the column over the stage's rows, reduced, minus
 /// the first row if asked, scaled. Throws std::runtime_error for a missing column or stage.
 double extract_metric(const CsvTable& table, const RegressMetric& metric);
 

@@ -6,22 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace ballast::io {
 namespace {
-
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 std::string g17(double v) {
   char buf[40];
@@ -55,38 +43,19 @@ bool RegressOutcome::all_pass() const {
   return !stopped && std::all_of(metrics.begin(), metrics.end(), [](const MetricOutcome& m) { return m.pass; });
 }
 
-CsvTable read_csv_table(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read (did the run write it?)");
-  CsvTable t;
-  t.file = path;
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file, no header line");
-  t.header = split_commas(line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    t.rows.push_back(split_commas(line));
-    if (t.rows.back().size() != t.header.size())
-      throw std::runtime_error(path + ": row " + std::to_string(t.rows.size()) + " has " +
-                               std::to_string(t.rows.back().size()) + " cells, the header " +
-                               std::to_string(t.header.size()));
-  }
-  return t;
-}
-
 double extract_metric(const CsvTable& t, const RegressMetric& m) {
-  const auto column = std::find(t.header.begin(), t.header.end(), m.column);
-  if (column == t.header.end()) throw std::runtime_error(t.file + ": no column '" + m.column + "'");
-  const auto c = static_cast<std::size_t>(column - t.header.begin());
-  std::size_t stage_column = t.header.size();
+  const auto column = std::find(t.columns.begin(), t.columns.end(), m.column);
+  if (column == t.columns.end()) throw std::runtime_error(t.file + ": no column '" + m.column + "'");
+  const auto c = static_cast<std::size_t>(column - t.columns.begin());
+  std::size_t stage_column = t.columns.size();
   if (!m.stage.empty()) {
-    const auto s = std::find(t.header.begin(), t.header.end(), "stage");
-    if (s == t.header.end()) throw std::runtime_error(t.file + ": no column 'stage' to select stage '" + m.stage + "'");
-    stage_column = static_cast<std::size_t>(s - t.header.begin());
+    const auto s = std::find(t.columns.begin(), t.columns.end(), "stage");
+    if (s == t.columns.end()) throw std::runtime_error(t.file + ": no column 'stage' to select stage '" + m.stage + "'");
+    stage_column = static_cast<std::size_t>(s - t.columns.begin());
   }
   std::vector<double> values;
   for (const auto& row : t.rows) {
-    if (stage_column < t.header.size() && row[stage_column] != m.stage) continue;
+    if (stage_column < t.columns.size() && row[stage_column] != m.stage) continue;
     char* end = nullptr;
     const double v = std::strtod(row[c].c_str(), &end);
     if (end == row[c].c_str()) throw std::runtime_error(t.file + ": column '" + m.column + "' holds '" + row[c] + "', not a number");

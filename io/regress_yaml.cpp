@@ -126,8 +126,16 @@ spec::Scenario check_scenario(const RegressCase& c, const MapReader& m, const st
   return sc;
 }
 
+/// Over the scenario text, the content (not the path, which depends on where the suite is run
+/// from) of every file it reads, and the overrides.
 std::string scenario_hash(const RegressCase& c, const spec::Scenario& sc) {
-  std::uint64_t h = fnv1a(scenario_inputs_text(c.scenario_text, sc));
+  std::uint64_t h = fnv1a(c.scenario_text);
+  for (const auto& f : referenced_files(sc)) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream content;
+    content << in.rdbuf();
+    h = fnv1a("\n@file\n" + content.str(), h);
+  }
   for (const auto& o : c.overrides) h = fnv1a("\n--set " + o, h);
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));

@@ -139,7 +139,7 @@ RegressMetric metric(const std::string& column, const std::string& stage, Reduct
 }
 
 TEST_F(Regress, ReductionsOverAStagesRows) {
-  const CsvTable t = read_csv_table((dir_ / "timeseries.csv").string());
+  const CsvTable t = read_csv((dir_ / "timeseries.csv").string());
   ASSERT_EQ(t.rows.size(), 8u);
   EXPECT_DOUBLE_EQ(extract_metric(t, metric("top_stress", "push", Reduction::first)), 7.0);
   EXPECT_DOUBLE_EQ(extract_metric(t, metric("top_stress", "push", Reduction::last)), 40.0);
@@ -162,7 +162,7 @@ TEST_F(Regress, ReductionsOverAStagesRows) {
   EXPECT_NEAR(extract_metric(t, settle), 0.0, 1e-12);
   EXPECT_THROW(extract_metric(t, metric("top_dzz", "push", Reduction::last)), std::runtime_error);
   EXPECT_THROW(extract_metric(t, metric("top_dz", "cyclic", Reduction::last)), std::runtime_error);
-  EXPECT_THROW(read_csv_table((dir_ / "none.csv").string()), std::runtime_error);
+  EXPECT_THROW(read_csv((dir_ / "none.csv").string()), InputError);
 }
 
 TEST_F(Regress, ToleranceIsTheLargerOfAbsoluteAndRelative) {
