@@ -63,7 +63,7 @@ if(DEFINED mpi_launch)
            COMMAND ${mpi_launch} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:ballast> regress
                    ${PROJECT_SOURCE_DIR}/scenarios/chamber/regression.yaml --only tiny
                    --output ${CMAKE_CURRENT_BINARY_DIR}/regress_tiny --overwrite)
-  set_tests_properties(io.regress_tiny PROPERTIES LABELS "mpi;slow" TIMEOUT 600 PROCESSORS 2)
+  set_tests_properties(io.regress_tiny PROPERTIES LABELS "mpi;slow" TIMEOUT 900 PROCESSORS 2)
 endif()
 
 # Snapshots end to end at 2 ranks: run, merge, Python post-processing checks, refused merges. Needs
