@@ -151,7 +151,8 @@ TEST_F(Regress, ReductionsOverAStagesRows) {
   EXPECT_DOUBLE_EQ(extract_metric(t, metric("top_stress", "pour", Reduction::mean)), 4.0);
   // No stage: every row.
   EXPECT_DOUBLE_EQ(extract_metric(t, metric("bonds_broken", "", Reduction::last)), 5.0);
-  EXPECT_DOUBLE_EQ(extract_metric(t, metric("top_stress", "", Reduction::mean_last_half)), 120.0 / 4.0);
+  // Eight rows: the last half is rows 4 to 7 (10, 30, 20, 40).
+  EXPECT_DOUBLE_EQ(extract_metric(t, metric("top_stress", "", Reduction::mean_last_half)), 100.0 / 4.0);
   RegressMetric settle = metric("top_dz", "push", Reduction::last);
   settle.minus_stage_start = true;
   settle.scale = -1000.0;
@@ -197,17 +198,17 @@ TEST_F(Regress, ParsesTheSuite) {
   EXPECT_EQ(c.metrics[3].file, "porosity.csv");
   EXPECT_DOUBLE_EQ(c.metrics[0].tolerance.relative, 0.05);
   EXPECT_DOUBLE_EQ(c.metrics[0].tolerance.absolute, 0.2);
-  EXPECT_EQ(c.metrics[1].line, 7);
+  EXPECT_EQ(c.metrics[1].line, 8);
   // The overrides enter the scenario hash.
   EXPECT_NE(s.cases[0].scenario_hash, s.cases[1].scenario_hash);
 }
 
 TEST_F(Regress, BadSuitesNameKeyAndLine) {
   std::string msg = suite_error("column: top_dz,", "column: top_dzz,");
-  EXPECT_NE(msg.find(":5:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(":6:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("cases[0].metrics[0].column"), std::string::npos) << msg;
   EXPECT_NE(msg.find("did you mean 'top_dz'"), std::string::npos) << msg;
-  msg = suite_error("stage: push, at: max", "stage: psuh, at: max");
+  msg = suite_error("stage: push, at: max", "stage: pussh, at: max");
   EXPECT_NE(msg.find("cases[0].metrics[1].stage"), std::string::npos) << msg;
   EXPECT_NE(msg.find("did you mean 'push'"), std::string::npos) << msg;
   msg = suite_error("at: max", "at: peak");
