@@ -1,5 +1,5 @@
 # io: scenario files (YAML), CSV outputs, LAMMPS data files, per-rank HDF5 snapshots and merge.
-file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 add_library(io ${IO_SOURCES})
 add_library(ballast::io ALIAS io)
 target_include_directories(io PUBLIC

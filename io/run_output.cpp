@@ -119,6 +119,15 @@ void BreakLogWriter::write(const std::vector<BreakEvent>& events) {
   std::fflush(out_);
 }
 
+void write_body_table(const fs::path& file, const std::vector<BodyRecord>& bodies) {
+  std::FILE* out = open_for_writing(file);
+  std::fprintf(out, "body,template_index,template,size,graded_size\n");
+  for (const BodyRecord& b : bodies)
+    std::fprintf(out, "%lld,%d,%s,%.10g,%.10g\n", static_cast<long long>(b.body), b.template_index,
+                 b.template_name.c_str(), b.size, b.graded_size);
+  if (std::fclose(out) != 0) throw std::runtime_error(file.string() + ": write failed");
+}
+
 RunOutput::RunOutput(const spec::Scenario& scenario, const fs::path& dir, bool quiet)
     : scenario_(scenario), dir_(dir), quiet_(quiet) {}
 
@@ -140,6 +149,7 @@ void RunOutput::run_started(const System& system) {
     std::fflush(porosity_log_);
   }
   if (scenario_.output.breaks) breaks_ = std::make_unique<BreakLogWriter>(dir_ / "breaks.csv");
+  if (!system.body_records.empty()) write_body_table(dir_ / "bodies.csv", system.body_records);
   if (!quiet_) {
     std::printf("ballast: %s: %lld spheres, %zu walls, %zu bonds, dt %.4g s (critical %.4g s), %d rank(s)\n",
                 scenario_.name.c_str(), static_cast<long long>(spheres), system.walls.size(),

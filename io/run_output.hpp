@@ -15,6 +15,10 @@ namespace ballast::io {
 /// unless `overwrite` is set, so no earlier result is lost without asking.
 void prepare_output_directory(const std::filesystem::path& dir, bool overwrite);
 
+/// Writes bodies.csv: one row per generated cluster body (ID, template index and name, sizes), so
+/// post-processing can group a sphere's body by its template.
+void write_body_table(const std::filesystem::path& file, const std::vector<BodyRecord>& bodies);
+
 /// CSV writer of one row per output step: step, time, stage, energies, counts, wall state.
 class TimeSeriesWriter {
  public:

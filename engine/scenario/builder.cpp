@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -81,8 +82,6 @@ ContactEffects make_contact_effects(const spec::Contact& c, const std::string& k
   return fx;
 }
 
-namespace {
-
 LinearContactLaw make_contact_law(const spec::Contact& c, const std::string& key) {
   LinearContactLaw law;
   law.effects = make_contact_effects(c, key);
@@ -119,6 +118,8 @@ ParallelBondLaw make_bond_law(const spec::Bond& b, const std::string& key) {
   law.closure_strain = b.closure_strain;
   return law;
 }
+
+namespace {
 
 std::vector<GradingPoint> grading_of(const spec::RandomSource& r) {
   std::vector<GradingPoint> g;
@@ -272,12 +273,16 @@ void build_system(const spec::Scenario& sc, System& sys) {
                              Eigen::AngleAxisd(s.rotation.y(), Vec3::UnitY()) *
                              Eigen::AngleAxisd(s.rotation.x(), Vec3::UnitX()) * pose;
               const BodyId body = s.body >= 0 ? s.body : next_body++;
+              sys.body_records.push_back({body, 0, std::filesystem::path(s.template_file).stem().string(), s.size, s.size});
               for (const auto& seed : place_cluster(t, s.size, s.center, q))
                 add_sphere(seed.x, seed.radius, mat, body, src.state, key);
             } else if constexpr (std::is_same_v<S, spec::ClusterAssemblySource>) {
               const ClusterAssembly a = build_assembly(s, rng, key);
               for (const auto& c : a.clusters) {
                 const BodyId body = next_body++;
+                sys.body_records.push_back({body, c.template_index,
+                                            std::filesystem::path(s.template_files[static_cast<std::size_t>(c.template_index)]).stem().string(),
+                                            c.size, c.graded_size});
                 for (std::size_t i = c.first_sphere; i < c.first_sphere + c.sphere_count; ++i)
                   add_sphere(a.spheres[i].x, a.spheres[i].radius, mat, body, src.state, key,
                              s.union_mass ? c.fill : 1.0);

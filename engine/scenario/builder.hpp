@@ -17,6 +17,10 @@ void build_system(const spec::Scenario& scenario, System& system);
 /// materials, damping factors, rolling, fouling); `key` names the contact in errors.
 ContactEffects make_contact_effects(const spec::Contact& contact, const std::string& key);
 
+/// The linear contact law a scenario contact describes (also used by `ballast report` to turn
+/// overlaps of a snapshot into normal forces); `key` names the contact in errors.
+LinearContactLaw make_contact_law(const spec::Contact& contact, const std::string& key);
+
 /// The wall drive a scenario motion describes (`area` is the wall's area for stress targets).
 WallDrive make_drive(const spec::WallMotion& motion, double area, double time);
 

@@ -3,6 +3,7 @@
 
 #include "engine/bond/bond_store.hpp"
 #include "engine/contact/contact_history.hpp"
+#include "engine/core/body_record.hpp"
 #include "engine/contact/effect_contact.hpp"
 #include "engine/contact/linear_contact.hpp"
 #include "engine/core/comm.hpp"
@@ -102,6 +103,8 @@ class System {
   double time = 0.0;
   EnergyLedger energy;
   PhaseTimers timers;
+  /// Template and sizes of each generated cluster body (filled by the builder; not per sphere).
+  std::vector<BodyRecord> body_records;
 
   /// Uses `halo` for migration, ghosts and reductions (the serial halo by default). Not owned.
   void set_halo(Halo* halo) { halo_ = halo; }

@@ -6,6 +6,7 @@
 #include "io/calibrate.hpp"
 #include "io/cli/run_scenario.hpp"
 #include "io/loop.hpp"
+#include "io/report/report.hpp"
 #include "io/input_error.hpp"
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
@@ -15,6 +16,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 namespace ballast::cli {
@@ -28,6 +30,10 @@ constexpr const char* usage_text =
     "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast calibrate CALIBRATION.yaml [--output DIR] [--overwrite] [--quiet]\n"
     "  ballast loop LOOP.yaml --output DIR [--overwrite] [--quiet]\n"
+    "  ballast report RUN_DIR [--output DIR] [--overwrite] [--scenario FILE] [--sleeper NAME] [--area A]\n"
+    "              [--geocell-material NAME] [--monotonic-stage NAME] [--cyclic-stage NAME]\n"
+    "              [--sieves MM,MM,...] [--floor-z Z] [--section-y Y] [--section-half-width H]\n"
+    "              [--last-fraction F]\n"
     "  ballast version\n"
     "\n"
     "  --set      override any scenario value, e.g. --set contacts.0.friction=0.3 or\n"
@@ -41,6 +47,10 @@ constexpr const char* usage_text =
     "  calibrate  searches the calibration file's scenario parameters to hit its measure targets;\n"
     "             every evaluation is a full run (on all ranks), cached in DIR/runs/ (a rerun with\n"
     "             --overwrite reuses them); writes DIR/calibration.csv, result.md, result.json\n"
+    "  report     the seed's outputs of a chamber run (stress-settlement and stiffness, settlement\n"
+    "             and breakages vs N, breakages by layer and shape, fragments and PSD, porosity,\n"
+    "             geocell strain, section displacements and force chains): CSV, Markdown, PNG\n"
+    "             and VTK in RUN_DIR/report (or --output DIR)\n"
     "  merge      checks the per-rank snapshots of RUN_DIR/snapshots and writes one file per step\n"
     "             (and an XDMF file for ParaView) to RUN_DIR/merged\n";
 
@@ -270,6 +280,67 @@ int run_loop_command(const std::vector<std::string>& args) {
   return 0;
 }
 
+/// A number option of `ballast report`.
+double number_value(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw std::invalid_argument(flag + " expects a number, got '" + text + "'");
+  return v;
+}
+
+/// `ballast report RUN_DIR`: serial, on rank 0 only.
+int run_report(const std::vector<std::string>& args) {
+  io::report::ReportOptions o;
+  bool overwrite = false;
+  std::string dir;
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&]() -> const std::string& {
+      if (k + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+      return args[++k];
+    };
+    if (a == "--overwrite") overwrite = true;
+    else if (a == "--output") o.output = value();
+    else if (a == "--scenario") o.scenario_file = value();
+    else if (a == "--sleeper") o.sleeper = value();
+    else if (a == "--area") o.area = number_value(a, value());
+    else if (a == "--geocell-material") o.geocell_material = value();
+    else if (a == "--monotonic-stage") o.monotonic_stage = value();
+    else if (a == "--cyclic-stage") o.cyclic_stage = value();
+    else if (a == "--floor-z") o.floor_z = number_value(a, value());
+    else if (a == "--section-y") o.section_y = number_value(a, value());
+    else if (a == "--section-half-width") o.section_half_width = number_value(a, value());
+    else if (a == "--last-fraction") o.last_fraction = number_value(a, value());
+    else if (a == "--sieves") {
+      o.sieves.clear();
+      std::string item;
+      std::istringstream list(value());
+      while (std::getline(list, item, ',')) o.sieves.push_back(1e-3 * number_value("--sieves", item));
+      if (o.sieves.empty()) throw std::invalid_argument("--sieves expects sizes in mm, e.g. 58,53,37.5");
+    } else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
+    else if (dir.empty()) dir = a;
+    else throw std::invalid_argument("more than one run directory given");
+  }
+  if (dir.empty()) throw std::invalid_argument(std::string("no run directory given\n") + usage_text);
+  o.run_dir = dir;
+  const mpi::MpiReducer world;
+  if (world.rank() != 0) return 0;
+  const io::report::ReportSummary r = io::report::write_report(o, overwrite);
+  std::printf("report: %zu files in %s", r.files.size(), r.directory.c_str());
+  if (r.stiffness.valid)
+    std::printf("; normal stiffness %.4g kPa/mm (stress/settlement at %.3g mm)", r.stiffness.seed * 1e-6,
+                r.stiffness.settlement_end * 1e3);
+  std::printf("; %lld breakages", static_cast<long long>(r.breaks_total));
+  if (r.snapshot_step >= 0) std::printf("; %zu fragments at step %lld", r.fragments, static_cast<long long>(r.snapshot_step));
+  std::printf("\n");
+  return 0;
+}
+
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args) {
@@ -287,6 +358,7 @@ int dispatch(const std::vector<std::string>& args) {
     if (args[0] == "merge") return run_merge(args);
     if (args[0] == "calibrate") return run_calibrate(args);
     if (args[0] == "loop") return run_loop_command(args);
+    if (args[0] == "report") return run_report(args);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "ballast: %s\n", e.what());
     return 2;
