@@ -188,11 +188,16 @@ Image render_plot(const Plot& plot) {
     const std::string s = plot.log_x ? tick_label(v, v) : tick_label(v, xstep);
     draw_text(img, static_cast<int>(x) - text_width(s, scale) / 2, py1 + 12, s, black, scale);
   }
-  if (plot.log_x) {  // minor ticks 2..9 x 10^k
-    for (double d = xr.lo; d < xr.hi; d *= 10.0)
+  if (plot.log_x) {  // minor ticks 2..9 x 10^k, labelled at 2 and 5 over two decades or less
+    const bool label = xr.hi / xr.lo <= 100.0 * (1.0 + 1e-9);
+    for (double d = xr.lo; d < xr.hi * (1.0 - 1e-9); d *= 10.0)
       for (int m = 2; m <= 9; ++m) {
         const double x = sx(m * d);
         draw_line(img, x, py1, x, py1 + 3, black);
+        if (label && (m == 2 || m == 5)) {
+          const std::string s = tick_label(m * d, d);
+          draw_text(img, static_cast<int>(x) - text_width(s, scale) / 2, py1 + 12, s, black, scale);
+        }
       }
   }
   for (const double v : yt) {
@@ -244,7 +249,21 @@ Image render_plot(const Plot& plot) {
     for (int x = px0 + 1; x < px1; ++x)
       for (int c = 0; c < 3; ++c) img.rgb[3 * (row + static_cast<std::size_t>(x)) + static_cast<std::size_t>(c)] = layer.rgb[3 * (row + static_cast<std::size_t>(x)) + static_cast<std::size_t>(c)];
   }
-  // Legend, top left inside the frame.
+  // Legend, top left inside the frame, on a white box.
+  int entries = 0, widest = 0;
+  for (const auto& s : plot.series)
+    if (!s.label.empty()) {
+      ++entries;
+      widest = std::max(widest, text_width(s.label, scale));
+    }
+  if (entries > 0) {
+    const int bx1 = px0 + 48 + widest, by1 = py0 + 8 + 20 * entries;
+    fill_rect(img, px0 + 4, py0 + 4, bx1, by1, {255, 255, 255});
+    draw_line(img, px0 + 4, py0 + 4, bx1, py0 + 4, grid);
+    draw_line(img, px0 + 4, by1, bx1, by1, grid);
+    draw_line(img, px0 + 4, py0 + 4, px0 + 4, by1, grid);
+    draw_line(img, bx1, py0 + 4, bx1, by1, grid);
+  }
   int ly = py0 + 10;
   for (const auto& s : plot.series) {
     if (s.label.empty()) continue;

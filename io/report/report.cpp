@@ -153,7 +153,7 @@ void monotonic_section(const RunContext& run, const std::vector<BreakRecord>& br
   }
   out.figure("stress_settlement", p);
 
-  out.line("## 3a. Breakages vs settlement (monotonic)");
+  out.line("## 2. Breakages vs settlement (monotonic)");
   out.line();
   Plot q;
   q.title = "Bond breakages vs settlement (" + run.monotonic + ")";
@@ -168,7 +168,7 @@ void monotonic_section(const RunContext& run, const std::vector<BreakRecord>& br
 }
 
 void cyclic_section(const RunContext& run, const std::vector<BreakRecord>& breaks, ReportSink& out) {
-  out.line("## 2. Settlement vs number of cycles (cyclic)");
+  out.line("## 3. Settlement vs number of cycles (cyclic)");
   out.line();
   const LoadCurve c = load_curve(run.timeseries, run.cyclic, run.options.sleeper, run.area);
   if (run.cyclic.empty() || c.size() == 0) {
@@ -210,7 +210,7 @@ void cyclic_section(const RunContext& run, const std::vector<BreakRecord>& break
   s.markers = true;
   p.series.push_back(s);
   out.figure("settlement_cycles", p);
-  out.line("## 3b. Breakages vs number of cycles");
+  out.line("## 4. Breakages vs number of cycles");
   out.line();
   Plot q;
   q.title = "Bond breakages vs N (" + run.cyclic + ")";
@@ -240,7 +240,7 @@ bool stage_steps(const CsvTable& ts, const std::string& stage, std::int64_t& fir
 }
 
 void breakage_section(const RunContext& run, const std::vector<BreakRecord>& breaks, ReportSink& out) {
-  out.line("## 4. Breakages by layer and by shape");
+  out.line("## 5. Breakages by layer and by shape");
   out.line();
   if (!run.breaks) {
     out.line("No breaks.csv in the run (output.breaks off): skipped.");

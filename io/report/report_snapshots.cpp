@@ -14,7 +14,7 @@ namespace ballast::io::report {
 namespace {
 
 void psd_section(const RunContext& run, const SnapshotFrame& last, ReportSink& out) {
-  out.line("## 5. Fragments and the final particle size distribution");
+  out.line("## 7. Fragments and the final particle size distribution");
   out.line();
   std::vector<bool> ballast(run.geocell.size());
   for (std::size_t k = 0; k < ballast.size(); ++k) ballast[k] = !run.geocell[k];
@@ -87,7 +87,7 @@ void psd_section(const RunContext& run, const SnapshotFrame& last, ReportSink& o
 }
 
 void geocell_section(const RunContext& run, const SnapshotFrame& last, ReportSink& out) {
-  out.line("## 7. Geocell tensile strain and rupture locations");
+  out.line("## 8. Geocell tensile strain and rupture locations");
   out.line();
   const bool any = std::any_of(run.geocell.begin(), run.geocell.end(), [](bool g) { return g; });
   const GeocellStrain g = geocell_strain(last.spheres, last.bonds, run.geocell);
@@ -127,7 +127,8 @@ void geocell_section(const RunContext& run, const SnapshotFrame& last, ReportSin
   out.figure("geocell_ruptures", p);
 }
 
-/// The snapshot that starts the loading: the first at or after its first row, else the last before.
+/// The snapshot that starts the loading: the last at or before its first row (the state the
+/// loading starts from), else the first after it.
 std::size_t loading_snapshot(const RunContext& run) {
   std::int64_t start = -1;
   for (const std::string& stage : {run.monotonic, run.cyclic}) {
@@ -139,13 +140,14 @@ std::size_t loading_snapshot(const RunContext& run) {
       }
   }
   const auto& s = run.snapshots;
+  std::size_t pick = 0;
   for (std::size_t k = 0; k < s.size(); ++k)
-    if (s[k].step >= start) return k;
-  return s.size() - 1;
+    if (s[k].step <= start) pick = k;
+  return pick;
 }
 
 void section_section(const RunContext& run, const SnapshotFrame& last, ReportSink& out) {
-  out.line("## 8. Displacements and contact force chains beneath the sleeper");
+  out.line("## 9. Displacements and contact force chains beneath the sleeper");
   out.line();
   const double yc = run.section_y, half = run.options.section_half_width;
   const std::size_t k0 = loading_snapshot(run);
@@ -155,7 +157,7 @@ void section_section(const RunContext& run, const SnapshotFrame& last, ReportSin
     const SnapshotFrame first = read_frame(run.snapshots[k0]);
     const SectionDisplacement d = section_displacement(first, last, yc, half);
     out.summary().section_spheres = d.id.size();
-    out.line("Displacements from snapshot step " + std::to_string(first.step) + " (the first of the loading) to step " +
+    out.line("Displacements from snapshot step " + std::to_string(first.step) + " (the last at or before the loading start) to step " +
              std::to_string(last.step) + ", " + std::to_string(d.id.size()) + " spheres.");
     out.line();
     write_vtk_points(out.dir() / "displacement_section.vtk", "ballast displacement, section y = " + fmt(yc), d.from,
@@ -183,7 +185,7 @@ void section_section(const RunContext& run, const SnapshotFrame& last, ReportSin
     }
     out.figure("displacement_section", p);
   } else {
-    out.line("Displacements need two snapshots, one at or after the loading start and a later one: skipped.");
+    out.line("Displacements need a snapshot at or before the loading start and a later one: skipped.");
     out.line();
   }
   const PairStiffness kn = [&](std::size_t i, std::size_t j) {
@@ -236,7 +238,7 @@ void section_section(const RunContext& run, const SnapshotFrame& last, ReportSin
 
 void snapshot_sections(const RunContext& run, ReportSink& out) {
   if (run.snapshots.empty()) {
-    out.line("## 5, 7, 8. Fragments, PSD, geocell, section");
+    out.line("## 7-9. Fragments, PSD, geocell, section");
     out.line();
     out.line("The run has no snapshots (output.snapshot_every): fragments, the final PSD, the geocell strain and the section views are skipped.");
     out.line();
@@ -244,6 +246,12 @@ void snapshot_sections(const RunContext& run, ReportSink& out) {
   }
   const SnapshotFrame last = read_frame(run.snapshots.back());
   out.summary().snapshot_step = last.step;
+  const std::size_t rows = run.timeseries.rows();
+  const auto end = rows > 0 ? static_cast<std::int64_t>(run.timeseries.number(rows - 1, "step")) : 0;
+  if (last.step < end)
+    out.line("Note: the last snapshot is at step " + std::to_string(last.step) + ", the run ended at step " + std::to_string(end) +
+             " (choose output.snapshot_every to divide the run's length for a snapshot at its end).");
+  out.line();
   psd_section(run, last, out);
   geocell_section(run, last, out);
   section_section(run, last, out);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -34,6 +35,8 @@ contacts:
   - {materials: [ballast, sleeper], emod: 1.2e9, kratio: 1.0, friction: 0.28}
   - {materials: [geocell_hdpe, geocell_hdpe], emod: 1.5e6, kratio: 1.0, friction: 0.18}
   - {materials: [geocell_hdpe, ballast], emod: 1.5e6, kratio: 1.0, friction: 0.18}
+  - {materials: [geocell_hdpe, chamber], emod: 1.5e6, kratio: 1.0, friction: 0.18}
+  - {materials: [geocell_hdpe, sleeper], emod: 1.5e6, kratio: 1.0, friction: 0.18}
 particles:
   - type: explicit
     material: ballast
@@ -81,7 +84,9 @@ class ReportTest : public ::testing::Test {
     fs::create_directories(dir_);
     write_run();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    if (std::getenv("BALLAST_KEEP_REPORT") == nullptr) fs::remove_all(dir_);
+  }
 
   void write_run() {
     // Time series: 10 rows of settle, monotonic 11 rows at 20 kPa/mm (0.1 mm per row),
