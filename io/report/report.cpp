@@ -125,7 +125,7 @@ void monotonic_section(const RunContext& run, const std::vector<BreakRecord>& br
   out.csv("monotonic", {"step", "time_s", "settlement_mm", "stress_kPa", "breakages"}, rows);
   // kPa/mm = 1e-6 Pa/m.
   std::vector<std::vector<std::string>> ks = {
-      {"seed: stress / settlement at the end", fixed(k.seed * 1e-6, 3), "at " + fixed(k.settlement_end * 1e3, 3) + " mm, " + fixed(k.stress_end * 1e-3, 2) + " kPa"},
+      {"seed: stress / settlement at the end", fixed(k.seed * 1e-6, 3), "at " + fixed(k.settlement_end * 1e3, 3) + " mm; " + fixed(k.stress_end * 1e-3, 2) + " kPa"},
       {"secant over the last part", fixed(k.secant_last * 1e-6, 3), "from " + fixed(k.from_settlement * 1e3, 3) + " mm to the end"},
       {"tangent: least-squares slope over the last part", fixed(k.tangent_fit * 1e-6, 3), std::to_string(k.fit_points) + " rows"}};
   if (!k.valid) out.line("The sleeper did not settle (final settlement <= 0): no stiffness.");

@@ -51,9 +51,11 @@ TEST(ChamberReport, CiTinyRunReportsConsistently) {
   EXPECT_EQ(r.breaks_total, static_cast<std::int64_t>(breaks.rows()));
   EXPECT_LE(r.breaks_monotonic + r.breaks_cyclic, r.breaks_total);
   const CsvTable layers = CsvTable::read(r.directory / "breakages_by_layer.csv");
-  for (std::size_t k = 0; k < layers.rows(); ++k)
-    if (layers.text(k, "phase") == "whole run" && layers.text(k, "group") == "all")
+  for (std::size_t k = 0; k < layers.rows(); ++k) {
+    if (layers.text(k, "phase") == "whole run" && layers.text(k, "group") == "all") {
       EXPECT_EQ(layers.number(k, "breakages"), static_cast<double>(breaks.rows()));
+    }
+  }
   const CsvTable shapes = CsvTable::read(r.directory / "breakages_by_shape.csv");
   double by_shape = 0.0;
   for (std::size_t k = 0; k < shapes.rows(); ++k)
