@@ -43,7 +43,11 @@ void ReportSink::csv(const std::string& name, const std::vector<std::string>& he
   std::FILE* f = std::fopen(file.string().c_str(), "w");
   if (f == nullptr) throw std::runtime_error(file.string() + ": cannot open for writing");
   auto put = [&](const std::vector<std::string>& cells) {
-    for (std::size_t k = 0; k < cells.size(); ++k) std::fprintf(f, "%s%s", k ? "," : "", cells[k].c_str());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      std::string c = cells[k];
+      std::replace(c.begin(), c.end(), ',', ';');  // the files are read without quoting
+      std::fprintf(f, "%s%s", k ? "," : "", c.c_str());
+    }
     std::fputc('\n', f);
   };
   put(header);
@@ -92,7 +96,9 @@ std::vector<std::string> stats_row(const std::string& phase, const BreakStats& s
 }
 
 const std::vector<std::string> stats_header = {"phase", "group", "breakages", "mean sigma (kPa)", "mean tau (kPa)",
-                                               "mean failure strength max(sigma,tau) (kPa)", "mean breakage diameter (mm)"};
+                                               "mean failure strength max(sigma; tau) (kPa)", "mean breakage diameter (mm)"};
+const std::vector<std::string> stats_columns = {"phase", "group", "breakages", "mean_sigma_kPa", "mean_tau_kPa",
+                                                "mean_strength_kPa", "mean_diameter_mm"};
 
 void monotonic_section(const RunContext& run, const std::vector<BreakRecord>& breaks, ReportSink& out) {
   out.line("## 1. Sleeper stress vs settlement (monotonic)");
@@ -263,11 +269,11 @@ void breakage_section(const RunContext& run, const std::vector<BreakRecord>& bre
   out.line("By layer (mm above the floor):");
   out.line();
   out.table(stats_header, layer_rows);
-  out.csv("breakages_by_layer", stats_header, layer_rows);
+  out.csv("breakages_by_layer", stats_columns, layer_rows);
   out.line("By shape (template):");
   out.line();
   out.table(stats_header, shape_rows);
-  out.csv("breakages_by_shape", stats_header, shape_rows);
+  out.csv("breakages_by_shape", stats_columns, shape_rows);
 }
 
 void porosity_section(const RunContext& run, ReportSink& out) {
