@@ -317,8 +317,20 @@ void porosity_section(const RunContext& run, ReportSink& out) {
 }  // namespace
 
 void timeseries_sections(const RunContext& run, ReportSink& out) {
-  const std::vector<BreakRecord> breaks = run.breaks ? break_records(*run.breaks) : std::vector<BreakRecord>{};
-  out.summary().breaks_total = static_cast<std::int64_t>(breaks.size());
+  const std::vector<BreakRecord> all = run.breaks ? break_records(*run.breaks) : std::vector<BreakRecord>{};
+  out.summary().breaks_total = static_cast<std::int64_t>(all.size());
+  // Ballast breakages: bonds of a generated cluster body (bodies.csv); a geocell's are apart.
+  std::vector<BreakRecord> breaks;
+  const auto templates = run.template_of();
+  for (const auto& b : all)
+    if (templates.empty() || templates.count(b.body) != 0) breaks.push_back(b);
+  out.summary().breaks_ballast = static_cast<std::int64_t>(breaks.size());
+  if (breaks.size() < all.size()) {
+    out.line("Sections 1-5 count the breakages of ballast bonds (bodies listed in bodies.csv): " + std::to_string(breaks.size()) +
+             " of the " + std::to_string(all.size()) + " in breaks.csv; the other " + std::to_string(all.size() - breaks.size()) +
+             " (geocell or other bodies) are left out here.");
+    out.line();
+  }
   monotonic_section(run, breaks, out);
   cyclic_section(run, breaks, out);
   breakage_section(run, breaks, out);

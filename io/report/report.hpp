@@ -18,6 +18,7 @@ struct ReportSummary {
   std::size_t monotonic_rows = 0;
   Stiffness stiffness;                  ///< of the monotonic stage (Pa/m)
   std::int64_t breaks_total = 0;        ///< rows of breaks.csv
+  std::int64_t breaks_ballast = 0;      ///< of them, bonds of generated cluster bodies (all without bodies.csv)
   std::int64_t breaks_monotonic = 0, breaks_cyclic = 0;
   std::size_t cycles = 0;
   std::int64_t snapshot_step = -1;      ///< the final snapshot (-1: none)

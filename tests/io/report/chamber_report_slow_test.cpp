@@ -49,6 +49,7 @@ TEST(ChamberReport, CiTinyRunReportsConsistently) {
 
   const CsvTable breaks = CsvTable::read(dir / "breaks.csv");
   EXPECT_EQ(r.breaks_total, static_cast<std::int64_t>(breaks.rows()));
+  EXPECT_EQ(r.breaks_ballast, r.breaks_total);  // every body of ci_tiny is a generated cluster
   EXPECT_LE(r.breaks_monotonic + r.breaks_cyclic, r.breaks_total);
   const CsvTable layers = CsvTable::read(r.directory / "breakages_by_layer.csv");
   for (std::size_t k = 0; k < layers.rows(); ++k) {

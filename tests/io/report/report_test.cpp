@@ -106,7 +106,8 @@ class ReportTest : public ::testing::Test {
       ts << 200 + 5 * k << "," << 0.2 + t << ",cyclic," << stress * area << "," << -0.003 - s << "\n";
     }
     write_text(dir_ / "timeseries.csv", ts.str());
-    // Breaks: three in the monotonic stage (heights 50, 150, 250 mm), one in the cyclic.
+    // Breaks: three in the monotonic stage (heights 50, 150, 250 mm; the last a geocell bond's),
+    // one in the cyclic.
     write_text(dir_ / "breaks.csv",
                "time,step,x,y,z,mode,sigma,tau,bond_radius,id_a,id_b,body\n"
                "0.105,150,0.13,0.1,0.15,tension,2e7,1e6,0.01,5,6,1\n"
@@ -165,7 +166,8 @@ TEST_F(ReportTest, NumbersFollowFromTheFiles) {
   // 2-3. Two cycles; breaks by stage.
   EXPECT_EQ(r.cycles, 2u);
   EXPECT_EQ(r.breaks_total, 4);
-  EXPECT_EQ(r.breaks_monotonic, 3);
+  EXPECT_EQ(r.breaks_ballast, 3);  // the geocell bond's break (body -1) is left out of sections 1-5
+  EXPECT_EQ(r.breaks_monotonic, 2);
   EXPECT_EQ(r.breaks_cyclic, 1);
   // 5. Fragments: body 0 whole, body 1 in two, bodies 2 and 3 single spheres (geocell left out).
   EXPECT_EQ(r.snapshot_step, 300);
@@ -212,7 +214,9 @@ TEST_F(ReportTest, NumbersFollowFromTheFiles) {
   std::stringstream text;
   text << md.rdbuf();
   EXPECT_NE(text.str().find("| monotonic | 0-100 | 1 |"), std::string::npos);
-  EXPECT_NE(text.str().find("| monotonic | 200-300 | 1 |"), std::string::npos);
+  EXPECT_NE(text.str().find("| monotonic | 100-200 | 1 |"), std::string::npos);
+  EXPECT_NE(text.str().find("| monotonic | 200-300 | 0 |"), std::string::npos);
+  EXPECT_EQ(text.str().find("| unknown |"), std::string::npos);
   EXPECT_NE(text.str().find("| whole run | 1 (template_1) | 2 |"), std::string::npos);
   // A second report into the same directory needs --overwrite.
   EXPECT_THROW(write_report(o), std::runtime_error);
