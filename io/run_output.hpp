@@ -19,6 +19,9 @@ void prepare_output_directory(const std::filesystem::path& dir, bool overwrite);
 /// The time-series header: fixed columns, ten per wall (force, displacement, velocity, stress),
 /// then one per porosity sphere and their mean.
 std::vector<std::string> timeseries_columns(const std::vector<std::string>& wall_names, std::size_t porosity_columns);
+/// Writes bodies.csv: one row per generated cluster body (ID, template index and name, sizes), so
+/// post-processing can group a sphere's body by its template.
+void write_body_table(const std::filesystem::path& file, const std::vector<BodyRecord>& bodies);
 
 /// CSV writer of one row per output step: step, time, stage, energies, counts, wall state.
 class TimeSeriesWriter {
