@@ -32,7 +32,11 @@ std::vector<std::string> referenced_files(const spec::Scenario& sc) {
   const auto add = [&](const std::string& f) {
     if (!f.empty() && std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
   };
-  for (const auto& p : sc.particles) {
+  std::vector<const spec::ParticleSource*> sources;
+  for (const auto& p : sc.particles) sources.push_back(&p);
+  for (const auto& st : sc.stages)
+    for (const auto& p : st.add_particles) sources.push_back(&p);
+  for (const spec::ParticleSource* p : sources) {
     std::visit(
         [&](const auto& src) {
           using T = std::decay_t<decltype(src)>;
@@ -41,7 +45,7 @@ std::vector<std::string> referenced_files(const spec::Scenario& sc) {
           if constexpr (std::is_same_v<T, spec::ClusterAssemblySource>)
             for (const auto& t : src.template_files) add(t);
         },
-        p.kind);
+        p->kind);
   }
   for (const auto& w : sc.walls)
     if (const auto* mesh = std::get_if<spec::MeshGeometry>(&w.geometry)) add(mesh->file);

@@ -149,6 +149,8 @@ void RunOutput::run_started(const System& system) {
 }
 
 void RunOutput::stage_started(const System& system, const StageProgress& progress) {
+  // A stage may have added spheres (add_particles): rates count the spheres there are now.
+  if (!progress.stage->add_particles.empty()) spheres_ = static_cast<double>(system.stats().spheres);  // collective
   stage_start_ = Clock::now();
   stage_start_step_ = system.step;
   if (root_ && !quiet_) {

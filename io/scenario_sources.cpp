@@ -10,15 +10,18 @@
 
 namespace ballast::io {
 
-void resolve_file_sources(spec::Scenario& sc) {
+namespace {
+
+/// Resolves the LAMMPS data sources of one source list; `list_key` names it in errors.
+void resolve_list(const spec::Scenario& sc, std::vector<spec::ParticleSource>& sources, const std::string& list_key) {
   std::vector<spec::ParticleSource> resolved;
-  for (std::size_t k = 0; k < sc.particles.size(); ++k) {
-    const auto* data_source = std::get_if<spec::LammpsDataSource>(&sc.particles[k].kind);
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const auto* data_source = std::get_if<spec::LammpsDataSource>(&sources[k].kind);
     if (data_source == nullptr) {
-      resolved.push_back(sc.particles[k]);
+      resolved.push_back(sources[k]);
       continue;
     }
-    const std::string key = "particles[" + std::to_string(k) + "]";
+    const std::string key = list_key + "[" + std::to_string(k) + "]";
     const LammpsData data = read_lammps_data(data_source->file);
     std::map<int, spec::ParticleSource> by_type;
     for (const auto& [type, material] : data_source->type_material) {
@@ -28,7 +31,7 @@ void resolve_file_sources(spec::Scenario& sc) {
         throw InputError(sc.source_file, key + ".types", 0, 0, "unknown material '" + material + "'");
       spec::ParticleSource src;
       src.material = material;
-      src.state = sc.particles[k].state;
+      src.state = sources[k].state;
       const bool frozen = std::find(data_source->frozen_types.begin(), data_source->frozen_types.end(), type) !=
                           data_source->frozen_types.end();
       if (frozen) src.state.fixity = fix_all;
@@ -61,7 +64,15 @@ void resolve_file_sources(spec::Scenario& sc) {
     }
     for (auto& [type, src] : by_type) resolved.push_back(std::move(src));
   }
-  sc.particles = std::move(resolved);
+  sources = std::move(resolved);
+}
+
+}  // namespace
+
+void resolve_file_sources(spec::Scenario& sc) {
+  resolve_list(sc, sc.particles, "particles");
+  for (std::size_t s = 0; s < sc.stages.size(); ++s)
+    resolve_list(sc, sc.stages[s].add_particles, "stages[" + std::to_string(s) + "].add_particles");
 }
 
 }  // namespace ballast::io

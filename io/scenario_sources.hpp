@@ -6,7 +6,7 @@
 
 namespace ballast::io {
 
-/// Replaces every LAMMPS data source by one explicit source per atom type (its mapped material),
+/// Replaces every LAMMPS data source (in `particles` and in the stages' `add_particles`) by one explicit source per atom type (its mapped material),
 /// with positions unwrapped, velocities if asked for, and frozen types fully fixed at rest.
 /// Throws InputError naming the scenario file and the source key on unmapped types or a
 /// density that disagrees with the mapped material.

@@ -755,7 +755,7 @@ spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
                        std::vector<std::string>& stage_names) {
   m.allow({"name", "steps", "duration", "solve_ratio", "travel", "max_steps", "wall_motion",
            "enable_walls", "disable_walls", "install_bonds", "zero_velocities", "local_damping", "viscous_damping", "gravity",
-           "trim", "groups", "rotation_fixed", "group_motion"},
+           "trim", "add_particles", "add_lift", "groups", "rotation_fixed", "group_motion"},
           "a stage");
   spec::Stage st;
   st.name = m.string("name");
@@ -799,6 +799,16 @@ spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
   st.viscous_damping = m.number_or("viscous_damping", Range::non_negative, "1/s", 0.0);
   if (m.has("gravity")) st.gravity = m.vec3("gravity", "m/s^2");
   if (m.has("trim")) st.trim = read_trim(MapReader(m.ctx(), m.at("trim"), m.path("trim")));
+  if (m.has("add_particles")) {
+    // The schema of the top-level `particles` list, generated when the stage starts.
+    const std::string path = m.path("add_particles");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("add_particles"), path, 1);
+    for (std::size_t i = 0; i < list.size(); ++i)
+      st.add_particles.push_back(read_source(MapReader(m.ctx(), list[i], element_path(path, i)), names));
+  }
+  st.add_lift = m.boolean_or("add_lift", false);
+  if (st.add_lift && st.add_particles.empty())
+    m.fail("add_lift", "add_lift raises the stage's add_particles, and the stage has none");
   read_stage_groups(m, names, st);
   return st;
 }

@@ -1,11 +1,12 @@
 #include "engine/generate/cluster_assembly.hpp"
 
+#include "engine/generate/sphere_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 namespace ballast {
 namespace {
@@ -50,35 +51,6 @@ Quat random_orientation(std::mt19937_64& rng) {
   } while (q.squaredNorm() < 1e-12);
   return q.normalized();
 }
-
-/// Hash grid of placed spheres for the overlap check.
-class SphereGrid {
- public:
-  SphereGrid(const Vec3& lo, double cell) : lo_(lo), cell_(cell) {}
-  void insert(std::size_t index, const Vec3& x) { cells_.emplace(key(x, 0, 0, 0), index); }
-  bool overlaps(const std::vector<SphereSeed>& placed, const SphereSeed& s) const {
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const auto range = cells_.equal_range(key(s.x, dx, dy, dz));
-          for (auto it = range.first; it != range.second; ++it) {
-            const SphereSeed& o = placed[it->second];
-            const double rs = o.radius + s.radius;
-            if ((o.x - s.x).squaredNorm() < rs * rs) return true;
-          }
-        }
-    return false;
-  }
-
- private:
-  std::int64_t key(const Vec3& x, int dx, int dy, int dz) const {
-    const auto c = [&](int k, int d) { return static_cast<std::int64_t>(std::floor((x[k] - lo_[k]) / cell_)) + d; };
-    return (c(2, dz) * 1048576 + c(1, dy)) * 1048576 + c(0, dx);
-  }
-  Vec3 lo_;
-  double cell_;
-  std::unordered_multimap<std::int64_t, std::size_t> cells_;
-};
 
 /// Index of the template whose count lags its share most (ties: lowest index), so the counts
 /// after n draws are the shares of n rounded by largest remainder.
@@ -182,7 +154,12 @@ ClusterAssembly generate_cluster_assembly(const ClusterAssemblyRequest& req, std
   }
   double r_max = 0.0;
   for (const auto& c : out.clusters) r_max = std::max(r_max, r_unit[static_cast<std::size_t>(c.template_index)] * c.size);
+  // Spheres already in place (a stage adding clusters to a running model) that reach into the box.
+  const std::vector<SphereSeed> near = obstacles_in_box(req.obstacles, req.lo, req.hi);
+  for (const auto& o : near) r_max = std::max(r_max, o.radius);
   SphereGrid grid(req.lo, std::max(2.0 * r_max, 1e-12));
+  SphereGrid obstacle_grid(req.lo, std::max(2.0 * r_max, 1e-12));
+  for (std::size_t k = 0; k < near.size(); ++k) obstacle_grid.insert(k, near[k].x);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::vector<SphereSeed> trial;
   for (std::size_t k = 0; k < out.clusters.size(); ++k) {
@@ -210,7 +187,9 @@ ClusterAssembly generate_cluster_assembly(const ClusterAssemblyRequest& req, std
       if (!fits) continue;
       for (auto& s : trial) s.x += centre;
       const bool free = std::none_of(check_order[ti].begin(), check_order[ti].end(),
-                                     [&](std::size_t i) { return grid.overlaps(out.spheres, trial[i]); });
+                                     [&](std::size_t i) {
+                                       return grid.overlaps(out.spheres, trial[i]) || obstacle_grid.overlaps(near, trial[i]);
+                                     });
       if (!free) continue;
       c.centre = centre;
       c.rotation = rot;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace ballast {
@@ -31,6 +32,9 @@ struct ClusterAssemblyRequest {
   std::optional<double> porosity;     ///< target 1 - (union volume of clusters) / box volume
   std::optional<std::int64_t> count;  ///< or this many clusters
   std::int64_t max_attempts = 100000;  ///< placement tries per cluster
+  /// Spheres already in place that no cluster sphere may overlap (a stage adding clusters to a
+  /// running model); not owned, must outlive the call.
+  std::span<const SphereSeed> obstacles;
 };
 
 /// One placed cluster.
@@ -69,7 +73,7 @@ double fill_fraction(const ClusterTemplate& t);
 /// shuffled order; graded sizes are drawn from the grading (number density weighted so the set
 /// matches it by mass within each template); clusters are placed largest first, each at a random
 /// centre and uniformly random orientation with every sphere inside the box and none overlapping
-/// a sphere of another cluster. Throws std::runtime_error if a cluster cannot be placed.
+/// a sphere of another cluster or an obstacle. Throws std::runtime_error if a cluster cannot be placed.
 ClusterAssembly generate_cluster_assembly(const ClusterAssemblyRequest& request, std::mt19937_64& rng);
 
 /// Percent passing by mass of the assembly's graded sizes at each sieve size (for checks).

@@ -1,5 +1,7 @@
 #include "engine/generate/packing.hpp"
 
+#include "engine/generate/sphere_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -73,9 +75,18 @@ std::vector<double> sample_grading(const std::vector<GradingPoint>& grading, dou
   return out;
 }
 
+std::vector<SphereSeed> obstacles_in_box(std::span<const SphereSeed> obstacles, const Vec3& lo, const Vec3& hi) {
+  std::vector<SphereSeed> out;
+  for (const auto& o : obstacles) {
+    const Vec3 nearest = o.x.cwiseMax(lo).cwiseMin(hi);
+    if ((nearest - o.x).squaredNorm() < o.radius * o.radius) out.push_back(o);
+  }
+  return out;
+}
+
 std::vector<SphereSeed> random_packing(const Vec3& lo, const Vec3& hi, const std::vector<double>& radii,
                                        bool allow_overlap, std::int64_t max_attempts,
-                                       std::mt19937_64& rng) {
+                                       std::mt19937_64& rng, std::span<const SphereSeed> obstacles) {
   std::vector<SphereSeed> out;
   out.reserve(radii.size());
   std::uniform_real_distribution<double> uni(0.0, 1.0);
@@ -93,37 +104,22 @@ std::vector<SphereSeed> random_packing(const Vec3& lo, const Vec3& hi, const std
     for (double r : radii) out.push_back({draw(r), r});
     return out;
   }
-  // Random sequential addition on a hash grid of cell size 2 rmax.
-  const double rmax = radii.empty() ? 0.0 : *std::max_element(radii.begin(), radii.end());
-  const double cell = 2.0 * rmax;
-  auto key = [&](const Vec3& x, int dx, int dy, int dz) {
-    const auto cx = static_cast<std::int64_t>(std::floor((x.x() - lo.x()) / cell)) + dx;
-    const auto cy = static_cast<std::int64_t>(std::floor((x.y() - lo.y()) / cell)) + dy;
-    const auto cz = static_cast<std::int64_t>(std::floor((x.z() - lo.z()) / cell)) + dz;
-    return (cz * 1048576 + cy) * 1048576 + cx;
-  };
-  std::unordered_multimap<std::int64_t, std::size_t> grid;
+  // Random sequential addition on hash grids of cell size 2 rmax (rmax over new spheres and the
+  // obstacles that reach into the box).
+  const std::vector<SphereSeed> near = obstacles_in_box(obstacles, lo, hi);
+  double rmax = radii.empty() ? 0.0 : *std::max_element(radii.begin(), radii.end());
+  for (const auto& o : near) rmax = std::max(rmax, o.radius);
+  const double cell = std::max(2.0 * rmax, 1e-12);
+  SphereGrid grid(lo, cell);
+  SphereGrid obstacle_grid(lo, cell);
+  for (std::size_t k = 0; k < near.size(); ++k) obstacle_grid.insert(k, near[k].x);
   for (double r : radii) {
     bool placed = false;
     for (std::int64_t attempt = 0; attempt < max_attempts && !placed; ++attempt) {
-      const Vec3 x = draw(r);
-      bool free = true;
-      for (int dz = -1; dz <= 1 && free; ++dz)
-        for (int dy = -1; dy <= 1 && free; ++dy)
-          for (int dx = -1; dx <= 1 && free; ++dx) {
-            auto range = grid.equal_range(key(x, dx, dy, dz));
-            for (auto it = range.first; it != range.second; ++it) {
-              const SphereSeed& o = out[it->second];
-              const double rs = o.radius + r;
-              if ((o.x - x).squaredNorm() < rs * rs) {
-                free = false;
-                break;
-              }
-            }
-          }
-      if (!free) continue;
-      grid.emplace(key(x, 0, 0, 0), out.size());
-      out.push_back({x, r});
+      const SphereSeed trial{draw(r), r};
+      if (grid.overlaps(out, trial) || obstacle_grid.overlaps(near, trial)) continue;
+      grid.insert(out.size(), trial.x);
+      out.push_back(trial);
       placed = true;
     }
     if (!placed) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace ballast {
@@ -35,9 +36,14 @@ std::vector<double> sample_grading(const std::vector<GradingPoint>& grading, dou
 /// Places spheres of the given radii at random in [lo, hi] (centres kept r inside the box).
 /// Without overlap: random sequential addition, up to `max_attempts` tries per sphere; throws
 /// std::runtime_error naming how many were placed if it jams. With overlap allowed: every sphere
-/// is placed at once (PFC's distribute), to be relaxed by cycling.
+/// is placed at once (PFC's distribute), to be relaxed by cycling. `obstacles` are spheres already
+/// in place (a stage adding spheres to a running model): without overlap, no new sphere overlaps
+/// one of them either; with overlap allowed they are ignored.
 std::vector<SphereSeed> random_packing(const Vec3& lo, const Vec3& hi, const std::vector<double>& radii,
                                        bool allow_overlap, std::int64_t max_attempts,
-                                       std::mt19937_64& rng);
+                                       std::mt19937_64& rng, std::span<const SphereSeed> obstacles = {});
+
+/// The obstacles that can touch a sphere lying inside [lo, hi]: those that reach into the box.
+std::vector<SphereSeed> obstacles_in_box(std::span<const SphereSeed> obstacles, const Vec3& lo, const Vec3& hi);
 
 }  // namespace ballast

@@ -126,7 +126,8 @@ std::vector<GradingPoint> grading_of(const spec::RandomSource& r) {
   return g;
 }
 
-ClusterAssembly build_assembly(const spec::ClusterAssemblySource& s, std::mt19937_64& rng, const std::string& key) {
+ClusterAssembly build_assembly(const spec::ClusterAssemblySource& s, std::mt19937_64& rng, const std::string& key,
+                               std::span<const SphereSeed> obstacles) {
   ClusterAssemblyRequest req;
   for (std::size_t k = 0; k < s.template_files.size(); ++k) {
     try {
@@ -143,6 +144,7 @@ ClusterAssembly build_assembly(const spec::ClusterAssemblySource& s, std::mt1993
   req.porosity = s.porosity;
   req.count = s.count;
   req.max_attempts = s.max_attempts;
+  req.obstacles = obstacles;
   try {
     return generate_cluster_assembly(req, rng);
   } catch (const std::exception& e) {
@@ -207,6 +209,135 @@ WallDrive make_drive(const spec::WallMotion& m, double area, double time) {
   return d;
 }
 
+BodyId first_free_body(const std::vector<spec::ParticleSource>& sources, BodyId start) {
+  BodyId next = start;
+  for (const auto& src : sources) {
+    if (const auto* e = std::get_if<spec::ExplicitSource>(&src.kind))
+      for (const auto& sphere : e->spheres) next = std::max(next, sphere.body + 1);
+    if (const auto* c = std::get_if<spec::ClusterSource>(&src.kind)) next = std::max(next, c->body + 1);
+  }
+  return next;
+}
+
+bool places_around_obstacles(const spec::ParticleSource& src) {
+  if (const auto* r = std::get_if<spec::RandomSource>(&src.kind)) return !r->allow_overlap;
+  return std::holds_alternative<spec::ClusterAssemblySource>(src.kind);
+}
+
+void add_source_sphere(System& sys, const SourceSphere& s, ParticleId id) {
+  Particles& p = sys.particles;
+  const std::size_t i = p.add(id, s.x, s.radius, s.mass, s.material, s.body);
+  p.v[i] = s.state.velocity;
+  p.w[i] = s.state.angular_velocity;
+  p.fixity[i] = s.state.fixity;
+}
+
+void check_contact_laws(const System& sys, const std::set<MaterialIndex>& sphere_materials) {
+  for (MaterialIndex a : sphere_materials) {
+    for (MaterialIndex b : sphere_materials) {
+      if (b < a || sys.laws.contact(a, b)) continue;
+      fail("contacts", "no contact law between materials '" + sys.laws.material_names[static_cast<std::size_t>(a)] +
+                           "' and '" + sys.laws.material_names[static_cast<std::size_t>(b)] + "'");
+    }
+    for (const auto& w : sys.walls) {
+      if (sys.laws.contact(w.material(), a)) continue;
+      fail("contacts", "no contact law between wall '" + w.name() + "' (material '" +
+                           sys.laws.material_names[static_cast<std::size_t>(w.material())] + "') and material '" +
+                           sys.laws.material_names[static_cast<std::size_t>(a)] + "'");
+    }
+  }
+}
+
+std::vector<SourceSphere> generate_source(const System& sys, const spec::ParticleSource& src, const std::string& key,
+                                          SourceContext& ctx) {
+  std::vector<SourceSphere> out;
+  std::mt19937_64& rng = ctx.rng;
+  BodyId& next_body = ctx.next_body;
+  auto add_sphere = [&](const Vec3& x, double r, MaterialIndex mat, BodyId body, const spec::SphereState& st,
+                        const std::string& where, double mass_factor = 1.0) {
+    const double rho = sys.laws.material_density[static_cast<std::size_t>(mat)];
+    if (!(rho > 0.0)) fail(where, "material '" + sys.laws.material_names[static_cast<std::size_t>(mat)] +
+                                      "' has no density, so it cannot make spheres");
+    out.push_back({x, r, mat, body, mass_factor * sphere_mass(rho, r), st});
+  };
+  std::visit(
+      [&](const auto& s) {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, spec::LammpsDataSource>) {
+          fail(key, "LAMMPS data sources must be read by the io layer before building");
+        } else {
+          const MaterialIndex mat = material_index(sys, src.material, key + ".material");
+          if constexpr (std::is_same_v<S, spec::ExplicitSource>) {
+            for (const auto& e : s.spheres) {
+              spec::SphereState st = src.state;
+              st.velocity += e.velocity;
+              st.angular_velocity += e.angular_velocity;
+              st.fixity |= e.fixity;
+              add_sphere(e.position, e.radius, mat, e.body, st, key);
+            }
+          } else if constexpr (std::is_same_v<S, spec::ClusterSource>) {
+            ClusterTemplate t;
+            try {
+              t = read_template_csv(s.template_file);
+            } catch (const std::exception& e) {
+              fail(key + ".template", e.what());
+            }
+            const Quat pose = s.orientation == spec::ClusterSource::Orientation::rest ? rest_orientation(t)
+                                                                                      : Quat::Identity();
+            const Quat q = Eigen::AngleAxisd(s.rotation.z(), Vec3::UnitZ()) *
+                           Eigen::AngleAxisd(s.rotation.y(), Vec3::UnitY()) *
+                           Eigen::AngleAxisd(s.rotation.x(), Vec3::UnitX()) * pose;
+            const BodyId body = s.body >= 0 ? s.body : next_body++;
+            for (const auto& seed : place_cluster(t, s.size, s.center, q))
+              add_sphere(seed.x, seed.radius, mat, body, src.state, key);
+          } else if constexpr (std::is_same_v<S, spec::ClusterAssemblySource>) {
+            const ClusterAssembly a = build_assembly(s, rng, key, ctx.obstacles);
+            for (const auto& c : a.clusters) {
+              const BodyId body = next_body++;
+              for (std::size_t i = c.first_sphere; i < c.first_sphere + c.sphere_count; ++i)
+                add_sphere(a.spheres[i].x, a.spheres[i].radius, mat, body, src.state, key,
+                           s.union_mass ? c.fill : 1.0);
+            }
+          } else if constexpr (std::is_same_v<S, spec::LatticeSource>) {
+            const auto seeds = s.kind == spec::LatticeSource::Kind::cubic
+                                   ? cubic_lattice(s.lo, s.hi, s.radius, s.spacing)
+                                   : hexagonal_lattice(s.lo, s.hi, s.radius, s.spacing);
+            for (const auto& seed : seeds) add_sphere(seed.x, seed.radius, mat, -1, src.state, key);
+          } else {
+            const Vec3 span = s.hi - s.lo;
+            const double box_volume = span.x() * span.y() * span.z();
+            std::vector<double> radii;
+            if (!s.psd.empty()) {
+              const double solid = s.porosity ? (1.0 - *s.porosity) * box_volume : 0.0;
+              if (!s.porosity) fail(key, "a size distribution needs a target porosity");
+              for (double d : sample_grading(grading_of(s), solid, rng)) radii.push_back(0.5 * d);
+            } else {
+              std::uniform_real_distribution<double> uni(s.radius_min, s.radius_max);
+              if (s.count) {
+                for (std::int64_t n = 0; n < *s.count; ++n) radii.push_back(uni(rng));
+              } else {
+                const double solid = (1.0 - s.porosity.value_or(0.5)) * box_volume;
+                double v = 0.0;
+                while (v < solid) {
+                  radii.push_back(uni(rng));
+                  v += 4.0 / 3.0 * pi * std::pow(radii.back(), 3);
+                }
+              }
+              std::sort(radii.begin(), radii.end(), std::greater<>());
+            }
+            try {
+              for (const auto& seed : random_packing(s.lo, s.hi, radii, s.allow_overlap, s.max_attempts, rng, ctx.obstacles))
+                add_sphere(seed.x, seed.radius, mat, -1, src.state, key);
+            } catch (const std::runtime_error& e) {
+              fail(key, e.what());
+            }
+          }
+        }
+      },
+      src.kind);
+  return out;
+}
+
 void build_system(const spec::Scenario& sc, System& sys) {
   for (const auto& m : sc.materials) sys.laws.add_material(m.name, m.density);
   for (std::size_t k = 0; k < sc.contacts.size(); ++k) {
@@ -225,100 +356,11 @@ void build_system(const spec::Scenario& sc, System& sys) {
   std::mt19937_64 rng(sc.seed);
   ParticleId next_id = 1;
   // Clusters without a body ID get new ones after every ID the scenario names itself.
-  BodyId next_body = 0;
-  for (const auto& src : sc.particles) {
-    if (const auto* e = std::get_if<spec::ExplicitSource>(&src.kind))
-      for (const auto& sphere : e->spheres) next_body = std::max(next_body, sphere.body + 1);
-    if (const auto* c = std::get_if<spec::ClusterSource>(&src.kind)) next_body = std::max(next_body, c->body + 1);
-  }
-  auto add_sphere = [&](const Vec3& x, double r, MaterialIndex mat, BodyId body, const spec::SphereState& st,
-                        const std::string& key, double mass_factor = 1.0) {
-    const double rho = sys.laws.material_density[static_cast<std::size_t>(mat)];
-    if (!(rho > 0.0)) fail(key, "material '" + sys.laws.material_names[static_cast<std::size_t>(mat)] +
-                                    "' has no density, so it cannot make spheres");
-    const std::size_t i = sys.particles.add(next_id++, x, r, mass_factor * sphere_mass(rho, r), mat, body);
-    sys.particles.v[i] = st.velocity;
-    sys.particles.w[i] = st.angular_velocity;
-    sys.particles.fixity[i] = st.fixity;
-  };
+  BodyId next_body = first_free_body(sc.particles, 0);
+  SourceContext ctx{rng, next_body, {}};
   for (std::size_t k = 0; k < sc.particles.size(); ++k) {
-    const auto& src = sc.particles[k];
-    const std::string key = "particles[" + std::to_string(k) + "]";
-    std::visit(
-        [&](const auto& s) {
-          using S = std::decay_t<decltype(s)>;
-          if constexpr (std::is_same_v<S, spec::LammpsDataSource>) {
-            fail(key, "LAMMPS data sources must be read by the io layer before building");
-          } else {
-            const MaterialIndex mat = material_index(sys, src.material, key + ".material");
-            if constexpr (std::is_same_v<S, spec::ExplicitSource>) {
-              for (const auto& e : s.spheres) {
-                spec::SphereState st = src.state;
-                st.velocity += e.velocity;
-                st.angular_velocity += e.angular_velocity;
-                st.fixity |= e.fixity;
-                add_sphere(e.position, e.radius, mat, e.body, st, key);
-              }
-            } else if constexpr (std::is_same_v<S, spec::ClusterSource>) {
-              ClusterTemplate t;
-              try {
-                t = read_template_csv(s.template_file);
-              } catch (const std::exception& e) {
-                fail(key + ".template", e.what());
-              }
-              const Quat pose = s.orientation == spec::ClusterSource::Orientation::rest ? rest_orientation(t)
-                                                                                        : Quat::Identity();
-              const Quat q = Eigen::AngleAxisd(s.rotation.z(), Vec3::UnitZ()) *
-                             Eigen::AngleAxisd(s.rotation.y(), Vec3::UnitY()) *
-                             Eigen::AngleAxisd(s.rotation.x(), Vec3::UnitX()) * pose;
-              const BodyId body = s.body >= 0 ? s.body : next_body++;
-              for (const auto& seed : place_cluster(t, s.size, s.center, q))
-                add_sphere(seed.x, seed.radius, mat, body, src.state, key);
-            } else if constexpr (std::is_same_v<S, spec::ClusterAssemblySource>) {
-              const ClusterAssembly a = build_assembly(s, rng, key);
-              for (const auto& c : a.clusters) {
-                const BodyId body = next_body++;
-                for (std::size_t i = c.first_sphere; i < c.first_sphere + c.sphere_count; ++i)
-                  add_sphere(a.spheres[i].x, a.spheres[i].radius, mat, body, src.state, key,
-                             s.union_mass ? c.fill : 1.0);
-              }
-            } else if constexpr (std::is_same_v<S, spec::LatticeSource>) {
-              const auto seeds = s.kind == spec::LatticeSource::Kind::cubic
-                                     ? cubic_lattice(s.lo, s.hi, s.radius, s.spacing)
-                                     : hexagonal_lattice(s.lo, s.hi, s.radius, s.spacing);
-              for (const auto& seed : seeds) add_sphere(seed.x, seed.radius, mat, -1, src.state, key);
-            } else {
-              const Vec3 span = s.hi - s.lo;
-              const double box_volume = span.x() * span.y() * span.z();
-              std::vector<double> radii;
-              if (!s.psd.empty()) {
-                const double solid = s.porosity ? (1.0 - *s.porosity) * box_volume : 0.0;
-                if (!s.porosity) fail(key, "a size distribution needs a target porosity");
-                for (double d : sample_grading(grading_of(s), solid, rng)) radii.push_back(0.5 * d);
-              } else {
-                std::uniform_real_distribution<double> uni(s.radius_min, s.radius_max);
-                if (s.count) {
-                  for (std::int64_t n = 0; n < *s.count; ++n) radii.push_back(uni(rng));
-                } else {
-                  const double solid = (1.0 - s.porosity.value_or(0.5)) * box_volume;
-                  double v = 0.0;
-                  while (v < solid) {
-                    radii.push_back(uni(rng));
-                    v += 4.0 / 3.0 * pi * std::pow(radii.back(), 3);
-                  }
-                }
-                std::sort(radii.begin(), radii.end(), std::greater<>());
-              }
-              try {
-                for (const auto& seed : random_packing(s.lo, s.hi, radii, s.allow_overlap, s.max_attempts, rng))
-                  add_sphere(seed.x, seed.radius, mat, -1, src.state, key);
-              } catch (const std::runtime_error& e) {
-                fail(key, e.what());
-              }
-            }
-          }
-        },
-        src.kind);
+    for (const auto& s : generate_source(sys, sc.particles[k], "particles[" + std::to_string(k) + "]", ctx))
+      add_source_sphere(sys, s, next_id++);
   }
 
   for (std::size_t k = 0; k < sc.walls.size(); ++k) {
@@ -364,20 +406,7 @@ void build_system(const spec::Scenario& sc, System& sys) {
   }
 
   // Every material pair that can meet needs a contact law.
-  std::set<MaterialIndex> sphere_materials(sys.particles.material.begin(), sys.particles.material.end());
-  for (MaterialIndex a : sphere_materials) {
-    for (MaterialIndex b : sphere_materials) {
-      if (b < a || sys.laws.contact(a, b)) continue;
-      fail("contacts", "no contact law between materials '" + sys.laws.material_names[static_cast<std::size_t>(a)] +
-                           "' and '" + sys.laws.material_names[static_cast<std::size_t>(b)] + "'");
-    }
-    for (const auto& w : sys.walls) {
-      if (sys.laws.contact(w.material(), a)) continue;
-      fail("contacts", "no contact law between wall '" + w.name() + "' (material '" +
-                           sys.laws.material_names[static_cast<std::size_t>(w.material())] + "') and material '" +
-                           sys.laws.material_names[static_cast<std::size_t>(a)] + "'");
-    }
-  }
+  check_contact_laws(sys, std::set<MaterialIndex>(sys.particles.material.begin(), sys.particles.material.end()));
 
   sys.settings.gravity = sc.gravity;
   sys.settings.local_damping = sc.local_damping;

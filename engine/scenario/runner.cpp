@@ -2,6 +2,7 @@
 
 #include "engine/generate/specimen.hpp"
 #include "engine/scenario/builder.hpp"
+#include "engine/scenario/stage_particles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +67,7 @@ Wall& ScenarioRunner::wall_named(const std::string& name, const std::string& sta
   throw std::invalid_argument("stage '" + stage_name + "': no wall named '" + name + "'");
 }
 
-void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/) {
+void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t index) {
   if (stage.zero_velocities) {
     auto& p = system_.particles;
     for (std::size_t i = 0; i < p.n_owned; ++i) {
@@ -77,6 +78,7 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/
     }
   }
   if (stage.trim) trim_to_region(system_, make_region(*stage.trim));
+  if (!stage.add_particles.empty()) add_stage_particles(scenario_, index, system_);
   if (stage.install_bonds) system_.install_bonds();
   apply_group_actions(stage, true);
   system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
@@ -90,8 +92,9 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t /*index*/
   for (const auto& name : stage.disable_walls) wall_named(name, stage.name).set_enabled(false);
   for (const auto& name : stage.enable_walls) wall_named(name, stage.name).set_enabled(true);
   if (!stage.disable_walls.empty() || !stage.enable_walls.empty()) system_.request_rebuild();
-  // New bonds or contacts change the stiffness: the step is checked again.
-  if (stage.install_bonds || !scenario_.timestep.fixed) choose_timestep(&stage);
+  // New bonds, contacts or spheres change the stiffness: the step is checked again (with a target
+  // step this gives new spheres their inertial masses before they move).
+  if (stage.install_bonds || !stage.add_particles.empty() || !scenario_.timestep.fixed) choose_timestep(&stage);
 }
 
 void ScenarioRunner::apply_group_actions(const spec::Stage& stage, bool select) {

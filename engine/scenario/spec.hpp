@@ -307,12 +307,19 @@ struct Stage {
   std::vector<std::pair<std::string, WallMotion>> wall_motion;  ///< set when the stage starts
   std::vector<std::string> enable_walls;   ///< walls switched on when the stage starts
   std::vector<std::string> disable_walls;  ///< walls switched off when the stage starts
+  /// Particle sources generated when the stage starts (engine/scenario/stage_particles.hpp):
+  /// placed around the spheres already in place, with new IDs and body IDs.
+  std::vector<ParticleSource> add_particles;
+  /// Raise each fixed-position source of add_particles along +z by the least distance that clears
+  /// the spheres in place (false: an overlap is an error).
+  bool add_lift = false;
   bool install_bonds = false;          ///< install parallel bonds when the stage starts
   bool zero_velocities = false;        ///< zero sphere velocities when the stage starts
   std::optional<double> local_damping;  ///< overrides the global value for this stage
   double viscous_damping = 0.0;         ///< settling aid for this stage, 1/s (StepSettings)
   std::optional<Vec3> gravity;          ///< overrides gravity for this stage
-  /// Start actions, in this order: trim, define groups, fix rotation, group motions.
+  /// Start actions, in this order: trim, add particles, install bonds, define groups, fix
+  /// rotation, group motions.
   std::optional<TrimRegion> trim;       ///< delete spheres whose centre lies outside (before bonds)
   std::vector<GroupDefinition> groups;  ///< (re)select these groups
   bool rotation_fixed = false;          ///< hold the rotation of every sphere from now on

@@ -152,4 +152,28 @@ std::int64_t System::remove_marked(const std::vector<std::uint8_t>& keep) {
   return reducer().sum(removed);
 }
 
+void System::begin_adding() {
+  if (prepared_) {
+    save_contact_history(saved_contacts_);
+    save_wall_contact_history(saved_wall_contacts_);
+  }
+  particles.drop_ghosts();
+}
+
+std::int64_t System::finish_adding(std::size_t owned_before) {
+  const auto added = static_cast<std::int64_t>(particles.n_owned - owned_before);
+  // The old list's work estimate stops at the old spheres: the next rebuild starts afresh.
+  neighbors_.first.clear();
+  if (prepared_) {
+    rebuild_from_saved(false);
+    if (initialized_) {
+      compute_forces(0.0);
+      if (!groups_.empty()) measure_groups();
+    }
+  } else {
+    rebuild_requested_ = true;
+  }
+  return reducer().sum(added);
+}
+
 }  // namespace ballast

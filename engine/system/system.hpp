@@ -160,6 +160,14 @@ class System {
   template <class Predicate>
   std::int64_t remove_spheres(const Predicate& outside);
 
+  /// Adds owned spheres to a running model (a stage's `add_particles`): `fill(particles)` appends
+  /// them with Particles::add (no ghosts exist while it runs); then the neighbour list is rebuilt,
+  /// spheres migrate to their owners, and forces are computed at the current positions, so the
+  /// next step integrates the new spheres with their weight and contacts. Collective: call on
+  /// every rank (a rank may add none). Returns how many were added, over all ranks.
+  template <class Fill>
+  std::int64_t add_spheres(const Fill& fill);
+
   /// Forces a neighbour rebuild at the next step (after adding or removing spheres).
   void request_rebuild() { rebuild_requested_ = true; }
   [[nodiscard]] std::int64_t rebuild_count() const { return rebuilds_; }
@@ -305,6 +313,10 @@ class System {
   void advance_groups();
   /// Compacts the owned spheres to those with keep[i] != 0 and rebuilds (sphere_groups.cpp).
   std::int64_t remove_marked(const std::vector<std::uint8_t>& keep);
+  /// Saves the contact histories by key and drops the ghosts, so spheres can be appended.
+  void begin_adding();
+  /// Rebuilds after spheres [owned_before, n_owned) were appended; returns the count over ranks.
+  std::int64_t finish_adding(std::size_t owned_before);
 
   std::vector<SphereGroup> groups_;
   std::vector<double> group_reduce_;
@@ -316,6 +328,14 @@ std::int64_t System::remove_spheres(const Predicate& outside) {
   std::vector<std::uint8_t> keep(particles.n_owned, 1);
   for (std::size_t i = 0; i < particles.n_owned; ++i) keep[i] = outside(particles.x[i]) ? 0 : 1;
   return remove_marked(keep);
+}
+
+template <class Fill>
+std::int64_t System::add_spheres(const Fill& fill) {
+  begin_adding();
+  const std::size_t before = particles.n_owned;
+  fill(particles);
+  return finish_adding(before);
 }
 
 }  // namespace ballast
