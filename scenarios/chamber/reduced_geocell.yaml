@@ -99,13 +99,13 @@ stages:
     local_damping: 0.0
     viscous_damping: 20.0
     add_particles:
-      - {type: lattice, material: geocell_wall, lo: [0.025, 0.0297, 0.067], hi: [0.275, 0.0337, 0.1337],
+      - {type: lattice, material: geocell_wall, lo: [0.025, 0.0296, 0.067], hi: [0.275, 0.0337, 0.1337],
          radius: 2.0e-3}
-      - {type: lattice, material: geocell_wall, lo: [0.025, 0.1997, 0.067], hi: [0.275, 0.2037, 0.1337],
+      - {type: lattice, material: geocell_wall, lo: [0.025, 0.1996, 0.067], hi: [0.275, 0.2037, 0.1337],
          radius: 2.0e-3}
-      - {type: lattice, material: geocell_wall, lo: [0.023, 0.0337, 0.067], hi: [0.027, 0.1997, 0.1337],
+      - {type: lattice, material: geocell_wall, lo: [0.0229, 0.0337, 0.067], hi: [0.027, 0.1997, 0.1337],
          radius: 2.0e-3}
-      - {type: lattice, material: geocell_wall, lo: [0.273, 0.0337, 0.067], hi: [0.277, 0.1997, 0.1337],
+      - {type: lattice, material: geocell_wall, lo: [0.2729, 0.0337, 0.067], hi: [0.277, 0.1997, 0.1337],
          radius: 2.0e-3}
   # The other two thirds of the clusters, generated above the pocket (its top is at most ~150 mm
   # after the lift), bonded, and poured into and over it; the sleeper follows at 2 kPa.

@@ -230,12 +230,14 @@ TEST(StageParticles, ClearanceLiftFindsTheGapBetweenObstacles) {
   EXPECT_EQ(clearance_lift(s, obstacles), 0.0);
 }
 
+// The target step, safety factor and pebble-floor modulus of the density-scaling check below.
+constexpr double dt = 2.0e-4, safety = 0.5, emod = 1.2e8;
+
 TEST(StageParticles, NewSpheresGetInertialMassesAtOnce) {
   // Density scaling to a target step: a new sphere with no contact yet is given its stiffest
   // possible single contact, here the floor's, kn = pi r^2 E* / r (deformability method, L = r
   // against a wall), so its inertial mass is at least kn (dt / safety)^2 from the stage's first
   // step on (its physical mass is 100-450 times less).
-  const double dt = 2.0e-4, safety = 0.5, emod = 1.2e8;
   const spec::Scenario sc =
       parse_scenario(scenario(add_stage, "timestep: {safety: 0.5}\nmass_scaling: {target_step: 2.0e-4}\n"), "m.yaml");
   System sys;
