@@ -222,9 +222,12 @@ TEST(StageParticles, ClearanceLiftFindsTheGapBetweenObstacles) {
   s[0].x = Vec3(0, 0, 0);
   s[0].radius = 0.01;
   EXPECT_NEAR(clearance_lift(s, obstacles), 0.02, 1e-15);
-  // Radius 0.015: (-0.025, 0.025) and (0.025, 0.075) touch; the first free shift is 0.075.
+  // Radius 0.015 fits the 30 mm gap exactly: (-0.025, 0.025) and (0.025, 0.075) leave 0.025
+  // (touching both). Radius 0.016: (-0.026, 0.026) and (0.024, 0.076) overlap; 0.076 is the first.
   s[0].radius = 0.015;
-  EXPECT_NEAR(clearance_lift(s, obstacles), 0.075, 1e-15);
+  EXPECT_NEAR(clearance_lift(s, obstacles), 0.025, 1e-15);
+  s[0].radius = 0.016;
+  EXPECT_NEAR(clearance_lift(s, obstacles), 0.076, 1e-15);
   // Far away in plan: no shift.
   s[0].x = Vec3(0.5, 0, 0);
   EXPECT_EQ(clearance_lift(s, obstacles), 0.0);
