@@ -14,8 +14,9 @@
 #     - {type: geocell_pocket, material: geocell_wall, junction_material: geocell_junction,
 #        center: [0.15, 0.1167, 0.067], length: 0.25, width: 0.17, height: 0.0667,
 #        sphere_radius: 1.0e-3, wall_thickness: 2.1e-3}
-# and the two geocell bond gaps by 0 (the calibrated reading; the stand-in's lattice spacing is
-# exactly 2 r, so it needs a small positive gap to bond).
+# and the geocell bonds by those of test3_geocell_100.yaml (gap 0, same_body_only by default: the
+# pocket is one body; incremental_contact). The stand-in's lattice walls have no body and a spacing
+# of exactly 2 r, so they bond with same_body_only false and a 1 um gap.
 name: chamber_reduced_geocell
 seed: 2
 domain: {lo: [-0.005, -0.005, -0.005], hi: [0.305, 0.238, 0.51]}

@@ -42,13 +42,15 @@ bonds:
      tensile_strength: 1.7e7, cohesion: 1.65e7, friction_angle_deg: 55, same_body_only: true}
   # Cell wall as calibrated in ../calibration/geocell_strip_uts.yaml; junction (junction-junction
   # and wall-junction pairs) as in ../calibration/geocell_junction_ss.yaml (Table 2 as read in
-  # ../calibration/README.md). No geocell-ballast bond.
+  # ../calibration/README.md). As geocell_pocket.yaml: the pocket is one body, so same_body_only
+  # (the default) bonds it and nothing else (no geocell-ballast bond); incremental_contact: the
+  # wall's built-in overlaps are its shape, not compression.
   - {materials: [geocell_wall, geocell_wall], gap: 0.0, radius_multiplier: 1.0, emod: 5.3e7, kratio: 1.0,
-     tensile_strength: 8.7e6, cohesion: 3.98e7, friction_angle_deg: 0, same_body_only: false}
+     tensile_strength: 8.7e6, cohesion: 3.98e7, friction_angle_deg: 0, incremental_contact: true}
   - {materials: [geocell_wall, geocell_junction], gap: 0.0, radius_multiplier: 1.0, emod: 4.6e6, kratio: 1.0,
-     tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, same_body_only: false}
+     tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, incremental_contact: true}
   - {materials: [geocell_junction, geocell_junction], gap: 0.0, radius_multiplier: 1.0, emod: 4.6e6,
-     kratio: 1.0, tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, same_body_only: false}
+     kratio: 1.0, tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, incremental_contact: true}
 particles:
   # The bottom layer: 640 of the 960 clusters in two thirds of Test 1's 400 mm generation box.
   - type: clusters
