@@ -55,31 +55,31 @@ walls:
   - {name: sleeper, material: sleeper, type: box, lo: [0.1, 0.0, 0.405], hi: [0.35, 0.35, 0.505], area: 0.0875}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
-  # Settle under gravity. Density scaling slows a free fall by the sphere's mass factor (weights
-  # keep their physical mass), so the pour runs at 10 g, which gives about the physical fall in
-  # scaled time; then the ballast relaxes at 1 g. The sleeper follows the ballast down with a 2 kPa
-  # seating pressure (about a sleeper's weight), so it is seated when the ballast comes to rest.
+  # Preparation as test1_unreinforced.yaml: viscous damping, fixed step counts (README "Settling").
   - name: pour
-    solve_ratio: 5.0e-3
-    max_steps: 30000
-    local_damping: 0.7
+    steps: 25000
+    local_damping: 0.0
+    viscous_damping: 20.0
     gravity: [0, 0, -98.1]
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
-    solve_ratio: 1.0e-3
-    max_steps: 20000
-    local_damping: 0.7
-  # Seat the sleeper at 10 kPa before loading: the ballast may still be creeping down.
+    steps: 15000
+    local_damping: 0.0
+    viscous_damping: 20.0
   - name: seat
-    steps: 3000
+    steps: 8000
+    local_damping: 0.0
+    viscous_damping: 20.0
     wall_motion:
-      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 0.2}
+      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 1.0}
   # Cyclic loading (Sadeghi 2008, 002 Tables 3-4): 150 kPa peak. The minimum of the cycle is not
   # given; 10 kPa keeps the sleeper seated. Mean (peak + min) / 2 = 80 kPa, amplitude
   # (peak - min) / 2 = 70 kPa: another minimum is --set stages.cyclic.wall_motion.sleeper.target_stress=...
   # and ...cyclic_amplitude=... . Steps per cycle are a choice: at the 1e-5 s scaled step, 50 Hz
-  # of scaled time is 2,000 steps per cycle (the real 8.25 Hz needs mass_scaling off, README).
+  # of scaled time is 2,000 steps per cycle (the real 8.25 Hz needs mass_scaling off, README). The
+  # servo may move the sleeper at up to 1 m/s: the resilient travel of a cycle needs it (README,
+  # "Time scaling").
   - name: preload
     steps: 5000
     wall_motion:
@@ -88,7 +88,7 @@ stages:
     duration: 400.0            # 20,000 cycles at 50 Hz
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 8.0e4, cyclic_amplitude: 7.0e4,
-                cyclic_frequency: 50.0, max_speed: 0.05}
+                cyclic_frequency: 50.0, max_speed: 1.0}
 output:
   directory: out/chamber_test1_cyclic
   timeseries_every: 1000
