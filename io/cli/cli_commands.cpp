@@ -336,6 +336,8 @@ int run_regress_command(const std::vector<std::string>& args) {
                   outcome.metrics.size(), settings.output.c_str());
   }
   return outcome.all_pass() ? 0 : 1;
+}
+
 /// A number option of `ballast report`.
 double number_value(const std::string& flag, const std::string& text) {
   std::size_t used = 0;
