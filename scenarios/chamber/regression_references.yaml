@@ -2,16 +2,30 @@
 # Each value has 17 significant digits; commit, date and ranks say where it was made.
 cases:
   - name: tiny
-    commit: "39c3445321f5-dirty"
-    date: "2026-12-12T23:06:33Z"
+    commit: "53438d54f239"
+    date: "2026-12-12T23:43:40Z"
     ranks: 2
-    scenario_hash: "cd4fdbc7ce3e1efe"
+    scenario_hash: "d894edb0d062047c"
     metrics:
-      - {name: porosity_settled, value: 0.47689582000000003, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
-      - {name: sleeper_seated_mm, value: 37.102426389999998, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
-      - {name: push_mm, value: 12.000000000000004, definition: "timeseries.csv sleeper_dz stage monotonic at last minus stage_start scale -1000"}
-      - {name: push_kpa, value: 21.495457784390236, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
-      - {name: push_peak_kpa, value: 59.097853049999998, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
-      - {name: cycle_mm, value: 0.35699869999999967, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
-      - {name: porosity_end, value: 0.47528247000000001, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
+      - {name: porosity_settled, value: 0.45234032000000002, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
+      - {name: sleeper_seated_mm, value: 39.842172529999999, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
+      - {name: push_mm, value: 11.999999999999996, definition: "timeseries.csv sleeper_dz stage monotonic at last minus stage_start scale -1000"}
+      - {name: push_kpa, value: 6.9661551083409305, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
+      - {name: push_peak_kpa, value: 31.389320660000003, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
+      - {name: cycle_mm, value: 0.35999999999999921, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
+      - {name: porosity_end, value: 0.4465037, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
+      - {name: bonds_broken, value: 0, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
+  - name: reduced
+    commit: "53438d54f239"
+    date: "2026-12-12T23:43:40Z"
+    ranks: 2
+    scenario_hash: "9ec1fa8743578a29"
+    metrics:
+      - {name: porosity_poured, value: 0.42533335999999999, definition: "porosity.csv porosity_mean stage pour at last scale 1"}
+      - {name: porosity_settled, value: 0.42508211000000001, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
+      - {name: sleeper_seated_mm, value: 118.9049433, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
+      - {name: push_kpa, value: 7.1553801759302322, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
+      - {name: push_end_kpa, value: 17.527733059999999, definition: "timeseries.csv sleeper_stress stage monotonic at last scale -0.001"}
+      - {name: cyclic_mm, value: 1.9605731000000015, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
+      - {name: porosity_end, value: 0.42356174000000002, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
       - {name: bonds_broken, value: 0, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
