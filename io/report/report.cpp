@@ -137,7 +137,7 @@ void monotonic_section(const RunContext& run, const std::vector<BreakRecord>& br
   if (!k.valid) out.line("The sleeper did not settle (final settlement <= 0): no stiffness.");
   out.table({"normal stiffness", "kPa/mm", "over"}, ks);
   out.csv("stiffness", {"measure", "kPa_per_mm", "over"}, ks);
-  out.line("Seed 002, Test 1: 19.7 kPa/mm (stress / settlement at 45 mm).");
+  out.line("Seed 002: 19.7 / 21.6 / 22.5 / 24.6 kPa/mm for Tests 1-4 (stress / settlement at 45 mm).");
   out.line();
   Plot p;
   p.title = "Sleeper stress vs settlement (" + run.monotonic + ")";
@@ -150,7 +150,7 @@ void monotonic_section(const RunContext& run, const std::vector<BreakRecord>& br
   p.series.push_back(s);
   if (k.valid) {
     Series seed;
-    seed.label = "seed stiffness (secant from 0)";
+    seed.label = "normal stiffness (stress / settlement at the end)";
     seed.color = {214, 39, 40};
     seed.line_width = 1;
     seed.x = {0.0, k.settlement_end * 1e3};
