@@ -24,16 +24,6 @@ using yaml::Range;
 
 std::string element_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-std::string read_text(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", 0, 0, "cannot read the " + what + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) throw InputError(path, "", 0, 0, "error while reading the " + what);
-  return text.str();
-}
-
 std::string format_value(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -130,7 +120,7 @@ Calibration read_calibration(const Context& ctx, const YAML::Node& root) {
   c.name = top.string("name");
   c.scenario_file = ctx.resolve_path(top.string("scenario"));
   try {
-    c.scenario_text = read_text(c.scenario_file, "scenario file");
+    c.scenario_text = read_input_text(c.scenario_file, "scenario file");
   } catch (const InputError& e) {
     top.fail("scenario", std::string("cannot read the scenario: ") + e.what());
   }
@@ -238,7 +228,7 @@ Calibration parse_calibration(const std::string& yaml_text, const std::string& f
 }
 
 Calibration load_calibration(const std::string& path) {
-  return parse_calibration(read_text(path, "calibration file"), path);
+  return parse_calibration(read_input_text(path, "calibration file"), path);
 }
 
 std::vector<std::string> evaluation_overrides(const Calibration& c, const Eigen::VectorXd& x) {

@@ -1,5 +1,8 @@
 #include "io/input_error.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string_view>
 
 namespace ballast::io {
@@ -29,5 +32,15 @@ InputError::InputError(std::string file, std::string key, int line, int column, 
       line_(line),
       column_(column),
       problem_(std::move(problem)) {}
+
+std::string read_input_text(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", 0, 0, "cannot read the " + what + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof()) throw InputError(path, "", 0, 0, "error while reading the " + what);
+  return text.str();
+}
 
 }  // namespace ballast::io

@@ -25,4 +25,8 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+/// The whole text of the input file at `path`; an InputError naming the file and `what` it is
+/// ("calibration file", ...) if it is missing or cannot be read.
+std::string read_input_text(const std::string& path, const std::string& what);
+
 }  // namespace ballast::io

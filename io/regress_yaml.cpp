@@ -24,16 +24,6 @@ using yaml::Range;
 
 std::string element_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-std::string read_text(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", 0, 0, "cannot read the " + what + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) throw InputError(path, "", 0, 0, "error while reading the " + what);
-  return text.str();
-}
-
 YAML::Node load_yaml(const std::string& text, const std::string& file_name) {
   try {
     return YAML::Load(text);
@@ -149,7 +139,7 @@ RegressCase read_case(const MapReader& m) {
   check_name(m, c.name);
   c.scenario_file = m.ctx().resolve_path(m.string("scenario"));
   try {
-    c.scenario_text = read_text(c.scenario_file, "scenario file");
+    c.scenario_text = read_input_text(c.scenario_file, "scenario file");
   } catch (const InputError& e) {
     m.fail("scenario", std::string("cannot read the scenario: ") + e.what());
   }
@@ -204,7 +194,7 @@ RegressSuite parse_regress_suite(const std::string& yaml_text, const std::string
 }
 
 RegressSuite load_regress_suite(const std::string& path) {
-  return parse_regress_suite(read_text(path, "regression suite"), path);
+  return parse_regress_suite(read_input_text(path, "regression suite"), path);
 }
 
 References parse_references(const std::string& yaml_text, const std::string& file_name) {
