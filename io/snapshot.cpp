@@ -61,23 +61,6 @@ void sync_file(const fs::path& file) {
   if (rc != 0) throw SnapshotError(file.string() + ": fsync failed");
 }
 
-/// Appends every field of `part`'s owned spheres to `all`'s.
-void append_spheres(Particles& all, Particles& part) {
-  const std::size_t at = all.n_owned;
-  all.resize(at + part.n_owned);
-  all.n_owned = at + part.n_owned;
-  all.for_each_field([&](const FieldInfo& info, auto& dst) {
-    using V = std::decay_t<decltype(dst)>;
-    part.for_each_field([&](const FieldInfo& pinfo, auto& src) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(src)>, V>) {
-        if (pinfo.name == info.name)
-          std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(part.n_owned),
-                    dst.begin() + static_cast<std::ptrdiff_t>(at));
-      }
-    });
-  });
-}
-
 std::string joined(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) out += (out.empty() ? "" : "\n") + s;
@@ -316,7 +299,7 @@ void read_restart(const fs::path& step_dir, int rank, int ranks, const spec::Sce
     ResumePoint ignored;
     read_snapshot_state(file, part, ignored);
     add_ledger(total, part.energy);
-    append_spheres(state.particles, part.particles);
+    state.particles.append_owned(part.particles);
     const BondStore& b = part.bonds;
     for (std::size_t k = 0; k < b.size(); ++k)
       state.bonds.append(b.a[k], b.b[k], b.section[k], b.state[k], b.broken[k] != 0, b.body[k]);

@@ -1,7 +1,9 @@
 #include "engine/core/particles.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
+#include <type_traits>
 
 namespace ballast {
 
@@ -99,6 +101,22 @@ void Particles::reset_inertial_masses() {
     inv_mass[i] = 1.0 / mass[i];
     inv_inertia[i] = 1.0 / inertia[i];
   }
+}
+
+void Particles::append_owned(Particles& part) {
+  const std::size_t at = n_owned;
+  resize(at + part.n_owned);
+  n_owned = at + part.n_owned;
+  for_each_field([&](const FieldInfo& info, auto& dst) {
+    using V = std::decay_t<decltype(dst)>;
+    part.for_each_field([&](const FieldInfo& pinfo, auto& src) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(src)>, V>) {
+        if (pinfo.name == info.name)
+          std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(part.n_owned),
+                    dst.begin() + static_cast<std::ptrdiff_t>(at));
+      }
+    });
+  });
 }
 
 }  // namespace ballast

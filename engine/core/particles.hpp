@@ -85,6 +85,10 @@ class Particles {
   /// once it has grown.
   void permute_owned(std::span<const std::size_t> order, Particles& scratch);
 
+  /// Appends every field of `part`'s owned spheres after this object's owned spheres (reading
+  /// rank files back into one set); ghosts of this object are dropped.
+  void append_owned(Particles& part);
+
   /// Resets inverse masses to the physical values (no density scaling).
   void reset_inertial_masses();
 

@@ -139,16 +139,7 @@ std::int64_t System::remove_marked(const std::vector<std::uint8_t>& keep) {
   }
   p.n_owned = n;
   p.resize(n);
-  neighbors_.first.clear();  // stale: the work estimate of the next rebuild starts afresh
-  if (prepared_) {
-    rebuild_from_saved(false);
-    if (initialized_) {
-      compute_forces(0.0);
-      if (!groups_.empty()) measure_groups();
-    }
-  } else {
-    rebuild_requested_ = true;
-  }
+  rebuild_after_sphere_change();
   return reducer().sum(removed);
 }
 
@@ -162,7 +153,12 @@ void System::begin_adding() {
 
 std::int64_t System::finish_adding(std::size_t owned_before) {
   const auto added = static_cast<std::int64_t>(particles.n_owned - owned_before);
-  // The old list's work estimate stops at the old spheres: the next rebuild starts afresh.
+  rebuild_after_sphere_change();
+  return reducer().sum(added);
+}
+
+void System::rebuild_after_sphere_change() {
+  // The old list's work estimate covers the old spheres only: the next rebuild starts afresh.
   neighbors_.first.clear();
   if (prepared_) {
     rebuild_from_saved(false);
@@ -173,7 +169,6 @@ std::int64_t System::finish_adding(std::size_t owned_before) {
   } else {
     rebuild_requested_ = true;
   }
-  return reducer().sum(added);
 }
 
 }  // namespace ballast

@@ -316,6 +316,8 @@ class System {
   void advance_groups();
   /// Compacts the owned spheres to those with keep[i] != 0 and rebuilds (sphere_groups.cpp).
   std::int64_t remove_marked(const std::vector<std::uint8_t>& keep);
+  /// After spheres were removed or added: a fresh list (contact history kept) and forces.
+  void rebuild_after_sphere_change();
   /// Saves the contact histories by key and drops the ghosts, so spheres can be appended.
   void begin_adding();
   /// Rebuilds after spheres [owned_before, n_owned) were appended; returns the count over ranks.

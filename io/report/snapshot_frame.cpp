@@ -41,23 +41,6 @@ std::int64_t SnapshotFrame::index_of(ParticleId id) const {
 
 namespace {
 
-/// Appends the owned spheres of `part` to `all`.
-void append_spheres(Particles& all, Particles& part) {
-  const std::size_t at = all.n_owned;
-  all.resize(at + part.n_owned);
-  all.n_owned = at + part.n_owned;
-  all.for_each_field([&](const FieldInfo& info, auto& dst) {
-    using V = std::decay_t<decltype(dst)>;
-    part.for_each_field([&](const FieldInfo& pinfo, auto& src) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(src)>, V>) {
-        if (pinfo.name == info.name)
-          std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(part.n_owned),
-                    dst.begin() + static_cast<std::ptrdiff_t>(at));
-      }
-    });
-  });
-}
-
 /// Reads one file (rank or merged) and adds its contents to `frame`.
 void read_file(const fs::path& file, SnapshotFrame& frame, bool first) {
   const h5::File f = h5::File::open(file);
@@ -65,7 +48,7 @@ void read_file(const fs::path& file, SnapshotFrame& frame, bool first) {
   if (format != "ballast-snapshot" && format != "ballast-merged") throw f.error("not a ballast snapshot (format '" + format + "')");
   Particles part;
   layout::read_spheres(f, part, f.int_attribute("spheres"));
-  append_spheres(frame.spheres, part);
+  frame.spheres.append_owned(part);
   BondStore b;
   layout::read_bonds(f, b, f.int_attribute("bonds"), f.int_attribute("breaks"));
   for (std::size_t k = 0; k < b.size(); ++k) frame.bonds.append(b.a[k], b.b[k], b.section[k], b.state[k], b.broken[k] != 0, b.body[k]);
