@@ -3,6 +3,10 @@
 #include "engine/analysis/porosity.hpp"
 
 #include <algorithm>
+#include <array>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <cmath>
 #include <cstring>
 #include <tuple>
@@ -127,10 +131,54 @@ void BreakLogWriter::write(const std::vector<BreakEvent>& events) {
 void write_body_table(const fs::path& file, const std::vector<BodyRecord>& bodies) {
   std::FILE* out = open_for_writing(file);
   std::fprintf(out, "body,template_index,template,size,graded_size\n");
-  for (const BodyRecord& b : bodies)
+  // A restart that resumes before an adding stage holds that stage's records twice (from its
+  // source run's table and from the stage): each body is written once.
+  std::set<BodyId> written;
+  for (const BodyRecord& b : bodies) {
+    if (!written.insert(b.body).second) continue;
     std::fprintf(out, "%lld,%d,%s,%.10g,%.10g\n", static_cast<long long>(b.body), b.template_index,
                  b.template_name.c_str(), b.size, b.graded_size);
+  }
   if (std::fclose(out) != 0) throw std::runtime_error(file.string() + ": write failed");
+}
+
+std::vector<BodyRecord> read_body_table(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+  std::string line;
+  std::getline(in, line);
+  if (line != "body,template_index,template,size,graded_size")
+    throw std::runtime_error(file.string() + ": line 1: expected the header body,template_index,template,size,graded_size");
+  std::vector<BodyRecord> out;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::array<std::string, 5> field;
+    std::istringstream row(line);
+    std::size_t n = 0;
+    while (n < field.size() && std::getline(row, field[n], ',')) ++n;
+    BodyRecord b;
+    try {
+      if (n != field.size()) throw std::invalid_argument("fields");
+      b.body = std::stoll(field[0]);
+      b.template_index = std::stoi(field[1]);
+      b.template_name = field[2];
+      b.size = std::stod(field[3]);
+      b.graded_size = std::stod(field[4]);
+    } catch (const std::exception&) {
+      throw std::runtime_error(file.string() + ": line " + std::to_string(number) +
+                               ": expected body,template_index,template,size,graded_size (integer, integer, name, m, m)");
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+void merge_body_records(std::vector<BodyRecord>& records, const std::vector<BodyRecord>& more) {
+  std::set<BodyId> listed;
+  for (const BodyRecord& b : records) listed.insert(b.body);
+  for (const BodyRecord& b : more)
+    if (listed.insert(b.body).second) records.push_back(b);
+  std::sort(records.begin(), records.end(), [](const BodyRecord& a, const BodyRecord& b) { return a.body < b.body; });
 }
 
 RunOutput::RunOutput(const spec::Scenario& scenario, const fs::path& dir, bool quiet)
@@ -165,7 +213,11 @@ void RunOutput::run_started(const System& system) {
 
 void RunOutput::stage_started(const System& system, const StageProgress& progress) {
   // A stage may have added spheres (add_particles): rates count the spheres there are now.
-  if (!progress.stage->add_particles.empty()) spheres_ = static_cast<double>(system.stats().spheres);  // collective
+  if (!progress.stage->add_particles.empty()) {
+    spheres_ = static_cast<double>(system.stats().spheres);  // collective
+    // ... and its clusters' records: bodies.csv lists every generated body so far.
+    if (root_ && !system.body_records.empty()) write_body_table(dir_ / "bodies.csv", system.body_records);
+  }
   stage_start_ = Clock::now();
   stage_start_step_ = system.step;
   if (root_ && !quiet_) {

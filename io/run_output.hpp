@@ -21,7 +21,13 @@ void prepare_output_directory(const std::filesystem::path& dir, bool overwrite);
 std::vector<std::string> timeseries_columns(const std::vector<std::string>& wall_names, std::size_t porosity_columns);
 /// Writes bodies.csv: one row per generated cluster body (ID, template index and name, sizes), so
 /// post-processing can group a sphere's body by its template.
+/// It is written at the run's start and again at each stage that adds particles.
 void write_body_table(const std::filesystem::path& file, const std::vector<BodyRecord>& bodies);
+/// Reads a table write_body_table wrote; errors name the file and line.
+std::vector<BodyRecord> read_body_table(const std::filesystem::path& file);
+/// Adds the records of `more` for bodies `records` does not list, ordered by body: a restart takes
+/// the bodies its source run added in stages from the source's table.
+void merge_body_records(std::vector<BodyRecord>& records, const std::vector<BodyRecord>& more);
 
 /// CSV writer of one row per output step: step, time, stage, energies, counts, wall state.
 class TimeSeriesWriter {

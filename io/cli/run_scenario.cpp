@@ -102,6 +102,13 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
     }
     if (world.any(!failure.empty())) throw std::runtime_error(failure.empty() ? "restart failed on another rank" : failure);
     system.restore(state);
+    // Clusters added by stages before the snapshot are not generated again: their records come
+    // from the source run's bodies.csv (RUN_DIR/snapshots/step_N -> RUN_DIR/bodies.csv).
+    std::filesystem::path snapshot(req.restart);
+    if (!snapshot.has_filename()) snapshot = snapshot.parent_path();  // a trailing '/'
+    const auto source_bodies = snapshot.parent_path().parent_path() / "bodies.csv";
+    if (std::filesystem::exists(source_bodies))
+      io::merge_body_records(system.body_records, io::read_body_table(source_bodies));
     if (world.rank() == 0 && !req.quiet)
       std::printf("restart: from %s at step %lld, stage %zu ('%s') after %lld of its steps\n", req.restart.c_str(),
                   static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),

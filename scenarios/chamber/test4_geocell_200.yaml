@@ -74,16 +74,15 @@ walls:
 stages:
   - {name: bond, steps: 1, install_bonds: true}
   # Preparation stages: no local damping (it holds a creeping pile up), viscous damping instead;
-  # 10 g while pouring (density scaling slows the fall, see Test 1).
+  # 10 g while pouring (density scaling slows the fall); fixed step counts, as Test 1 (the solve
+  # ratio does not fall at rest in a bonded pile).
   - name: pour_bottom
-    solve_ratio: 5.0e-3
-    max_steps: 20000
+    steps: 15000
     local_damping: 0.0
     viscous_damping: 20.0
     gravity: [0, 0, -98.1]
   - name: settle_bottom
-    solve_ratio: 1.0e-3
-    max_steps: 10000
+    steps: 8000
     local_damping: 0.0
     viscous_damping: 20.0
   # The pocket on the bottom layer, bonded at once, left to come to rest on the stones.
@@ -101,8 +100,7 @@ stages:
   # The other 320 clusters, generated above the pocket (its top lies near 300 mm, a little higher
   # after the lift), bonded, and poured into and over it; the sleeper follows them down at 2 kPa.
   - name: fill
-    solve_ratio: 5.0e-3
-    max_steps: 30000
+    steps: 25000
     install_bonds: true
     local_damping: 0.0
     viscous_damping: 20.0
@@ -121,20 +119,21 @@ stages:
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
-    solve_ratio: 1.0e-3
-    max_steps: 20000
+    steps: 15000
     local_damping: 0.0
     viscous_damping: 20.0
   # Seat the sleeper at 10 kPa before loading, wherever the settled pile's top is (Test 1).
   - name: seat
     steps: 8000
+    local_damping: 0.0
+    viscous_damping: 20.0
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 1.0}
-  # Monotonic loading: 45 mm at 0.02 m/s in scaled time (Test 1).
+  # Monotonic loading: 45 mm at 0.04 m/s in scaled time, local damping 0.5 (Test 1).
   - name: monotonic
     travel: {wall: sleeper, distance: 0.045}
     wall_motion:
-      sleeper: {type: velocity, velocity: [0, 0, -0.02]}
+      sleeper: {type: velocity, velocity: [0, 0, -0.04]}
 output:
   directory: out/chamber_test4
   timeseries_every: 1000

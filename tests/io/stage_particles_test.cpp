@@ -6,6 +6,7 @@
 #include "engine/scenario/runner.hpp"
 #include "engine/scenario/stage_particles.hpp"
 #include "io/input_error.hpp"
+#include "io/run_output.hpp"
 #include "io/scenario_yaml.hpp"
 #include "io/snapshot.hpp"
 
@@ -144,6 +145,64 @@ TEST(StageParticles, AddsAroundTheSpheresInPlaceWithNewIdsAndBodies) {
   // The old clusters were in the lower half of the new spheres' box: the new ones went around them.
   EXPECT_EQ(overlapping_pairs(after), 0u);
   EXPECT_EQ(sys.particles.n_owned, after.size());
+}
+
+TEST(StageParticles, BodiesTableListsTheClustersOfEveryStage) {
+  const fs::path dir = fs::temp_directory_path() / "ballast_stage_particles_bodies";
+  prepare_output_directory(dir, true);
+  const spec::Scenario sc = parse_scenario(scenario(add_stage), "staged.yaml");
+  System sys;
+  build_system(sc, sys);
+  ScenarioRunner runner(sc, sys);
+  runner.prepare();
+  {
+    RunOutput output(sc, dir, true);
+    runner.run(output);
+  }
+  // 6 clusters from the start (templates 1 and 2), 4 from the stage (template 3); pebbles have no body.
+  const std::vector<BodyRecord> bodies = read_body_table(dir / "bodies.csv");
+  ASSERT_EQ(bodies.size(), 10u);
+  std::set<BodyId> ids;
+  int third = 0;
+  for (const auto& b : bodies) {
+    ids.insert(b.body);
+    third += b.template_name == "template_3" ? 1 : 0;
+    EXPECT_GE(b.graded_size, 0.03) << "body " << b.body;  // the psd's range
+    EXPECT_LE(b.graded_size, 0.04) << "body " << b.body;
+  }
+  EXPECT_EQ(ids.size(), 10u);
+  EXPECT_EQ(third, 4);
+  std::set<BodyId> in_place(sys.particles.body.begin(), sys.particles.body.begin() + sys.particles.n_owned);
+  for (const BodyId id : ids) EXPECT_EQ(in_place.count(id), 1u) << "body " << id;
+
+  // A restart takes its source's records for the bodies it does not list; each body once.
+  std::vector<BodyRecord> restarted(bodies.begin(), bodies.begin() + 6);
+  restarted.push_back(bodies[7]);
+  merge_body_records(restarted, bodies);
+  ASSERT_EQ(restarted.size(), 10u);
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    EXPECT_EQ(restarted[k].body, bodies[k].body);
+    EXPECT_EQ(restarted[k].template_name, bodies[k].template_name);
+    EXPECT_EQ(restarted[k].graded_size, bodies[k].graded_size);  // %.10g round trip of the written table
+  }
+  restarted.push_back(bodies[0]);
+  write_body_table(dir / "again.csv", restarted);
+  EXPECT_EQ(read_body_table(dir / "again.csv").size(), 10u);
+}
+
+TEST(StageParticles, BodiesTableErrorsNameTheLine) {
+  const fs::path file = fs::temp_directory_path() / "ballast_bad_bodies.csv";
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    std::fputs("body,template_index,template,size,graded_size\n3,0,template_1,0.05,0.04\n4,x,template_2,0.05\n", f);
+    std::fclose(f);
+  }
+  try {
+    (void)read_body_table(file);
+    FAIL() << "a short row was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ballast_bad_bodies.csv: line 3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(StageParticles, BondsOnlyTheNewClustersAndKeepsTheOldBonds) {
