@@ -5,6 +5,7 @@
 #include "io/calibrate.hpp"
 
 #include "io/input_error.hpp"
+#include "io/number_text.hpp"
 #include "io/run_hash.hpp"
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
@@ -25,12 +26,6 @@ namespace {
 
 using Vec = Eigen::VectorXd;
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string g4(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.4g", v);
@@ -46,7 +41,7 @@ void write_record(const fs::path& dir, const std::vector<std::string>& overrides
   out << "status " << (r.ok ? "ok" : "failed") << "\n";
   for (const auto& o : overrides) out << "override " << o << "\n";
   if (!r.ok) out << "failure " << r.failure << "\n";
-  for (const auto& [name, value] : r.metrics) out << "metric " << name << " " << g17(value) << "\n";
+  for (const auto& [name, value] : r.metrics) out << "metric " << name << " " << exact_number_text(value) << "\n";
 }
 
 bool read_record(const fs::path& dir, ScenarioOutcome& r) {
@@ -78,7 +73,7 @@ void share(const Reducer& world, ScenarioOutcome& r, bool& cached) {
   if (world.size() == 1) return;
   std::ostringstream out;
   out << (r.ok ? 1 : 0) << " " << (r.stopped ? 1 : 0) << " " << (cached ? 1 : 0) << " " << r.metrics.size() << "\n";
-  for (const auto& [name, value] : r.metrics) out << name << " " << g17(value) << "\n";
+  for (const auto& [name, value] : r.metrics) out << name << " " << exact_number_text(value) << "\n";
   out << r.failure;
   const std::string text = world.rank() == 0 ? out.str() : std::string();
   std::vector<char> bytes(text.begin(), text.end());
@@ -267,7 +262,7 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-std::string json_number(double v) { return std::isfinite(v) ? g17(v) : "null"; }
+std::string json_number(double v) { return std::isfinite(v) ? exact_number_text(v) : "null"; }
 
 void write_reports(const Calibration& c, const fs::path& dir, const CalibrationOutcome& out) {
   const auto& fit = out.fit;

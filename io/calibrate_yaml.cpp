@@ -4,6 +4,7 @@
 
 #include "engine/scenario/measure.hpp"
 #include "io/input_error.hpp"
+#include "io/number_text.hpp"
 #include "io/scenario_yaml.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -23,12 +24,6 @@ using yaml::MapReader;
 using yaml::Range;
 
 std::string element_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
-std::string format_value(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 /// Where a calibration value came from, to report a scenario error against the calibration file.
 struct Origin {
@@ -183,10 +178,10 @@ Calibration read_calibration(const Context& ctx, const YAML::Node& root) {
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
     const auto& p = c.parameters[i];
     const double v = x0[static_cast<Eigen::Index>(i)];
-    applied.push_back(p.key + "=" + format_value(v));
+    applied.push_back(p.key + "=" + exact_number_text(v));
     last = check_scenario(c, applied, ctx, key_origins[i]);
     for (std::size_t j = 0; j < p.tied.size(); ++j) {
-      applied.push_back(p.tied[j].key + "=" + format_value(p.tied[j].ratio * v));
+      applied.push_back(p.tied[j].key + "=" + exact_number_text(p.tied[j].ratio * v));
       last = check_scenario(c, applied, ctx, tied_origins[i][j]);
     }
   }
@@ -236,8 +231,8 @@ std::vector<std::string> evaluation_overrides(const Calibration& c, const Eigen:
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
     const auto& p = c.parameters[i];
     const double v = x[static_cast<Eigen::Index>(i)];
-    out.push_back(p.key + "=" + format_value(v));
-    for (const auto& t : p.tied) out.push_back(t.key + "=" + format_value(t.ratio * v));
+    out.push_back(p.key + "=" + exact_number_text(v));
+    for (const auto& t : p.tied) out.push_back(t.key + "=" + exact_number_text(t.ratio * v));
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include "io/build_info.hpp"
 #include "io/input_error.hpp"
+#include "io/number_text.hpp"
 #include "io/run_output.hpp"
 #include "io/scenario_sources.hpp"
 #include "io/scenario_yaml.hpp"
@@ -23,12 +24,6 @@
 namespace ballast::io {
 namespace fs = std::filesystem;
 namespace {
-
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::string read_file_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -73,7 +68,7 @@ std::string utc_now() {
 void share(const Reducer& world, std::vector<MetricOutcome>& rows, std::size_t from) {
   if (world.size() == 1) return;
   std::ostringstream out;
-  for (std::size_t k = from; k < rows.size(); ++k) out << g17(rows[k].value) << "\t" << rows[k].note << "\n";
+  for (std::size_t k = from; k < rows.size(); ++k) out << exact_number_text(rows[k].value) << "\t" << rows[k].note << "\n";
   const std::string text = world.rank() == 0 ? out.str() : std::string();
   std::vector<char> bytes(text.begin(), text.end());
   world.broadcast(bytes);
@@ -165,8 +160,8 @@ void write_reports(const fs::path& dir, const RegressSuite& suite, const Referen
     std::string note = r.note;
     for (char& ch : note)
       if (ch == ',' || ch == '\n') ch = ';';
-    csv << r.case_name << "," << r.metric << "," << g17(r.value) << "," << (ref ? g17(*r.reference) : "") << ","
-        << (ref ? g17(r.value - *r.reference) : "") << "," << (ref ? g17(r.tolerance.allowed(*r.reference)) : "")
+    csv << r.case_name << "," << r.metric << "," << exact_number_text(r.value) << "," << (ref ? exact_number_text(*r.reference) : "") << ","
+        << (ref ? exact_number_text(r.value - *r.reference) : "") << "," << (ref ? exact_number_text(r.tolerance.allowed(*r.reference)) : "")
         << "," << (r.pass ? "pass" : "FAIL") << "," << note << "\n";
   }
   write_atomically(dir / "regress.csv", csv.str());

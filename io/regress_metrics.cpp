@@ -1,5 +1,6 @@
 // Regression metrics: a run's CSV file as a table, the reductions over one stage's rows, the
 // tolerance rule and the result table.
+#include "io/number_text.hpp"
 #include "io/regress.hpp"
 
 #include <algorithm>
@@ -10,12 +11,6 @@
 
 namespace ballast::io {
 namespace {
-
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::string g6(double v) {
   char buf[40];
@@ -36,7 +31,7 @@ std::string RegressMetric::definition() const {
   std::string d = file + " " + column + " stage " + (stage.empty() ? "*" : stage) + " at " +
                   reduction_names()[static_cast<std::size_t>(at)];
   if (minus_stage_start) d += " minus stage_start";
-  return d + " scale " + g17(scale);
+  return d + " scale " + exact_number_text(scale);
 }
 
 bool RegressOutcome::all_pass() const {

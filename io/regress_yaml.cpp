@@ -1,6 +1,7 @@
 // The regression suite and references files: YAML -> validated io::RegressSuite / io::References,
 // every problem an InputError naming the file, the key and the line.
 #include "io/input_error.hpp"
+#include "io/number_text.hpp"
 #include "io/regress.hpp"
 #include "io/run_hash.hpp"
 #include "io/run_output.hpp"
@@ -234,13 +235,11 @@ std::string format_references(const References& refs) {
   out << "# Regression references: written by `ballast regress SUITE.yaml --update-references`, not by hand.\n"
          "# Each value has 17 significant digits; commit, date and ranks say where it was made.\n"
          "cases:\n";
-  char buf[40];
   for (const auto& c : refs.cases) {
     out << "  - name: " << c.name << "\n    commit: \"" << c.commit << "\"\n    date: \"" << c.date
         << "\"\n    ranks: " << c.ranks << "\n    scenario_hash: \"" << c.scenario_hash << "\"\n    metrics:\n";
     for (const auto& m : c.metrics) {
-      std::snprintf(buf, sizeof buf, "%.17g", m.value);
-      out << "      - {name: " << m.name << ", value: " << buf << ", definition: \"" << m.definition << "\"}\n";
+      out << "      - {name: " << m.name << ", value: " << exact_number_text(m.value) << ", definition: \"" << m.definition << "\"}\n";
     }
   }
   return out.str();

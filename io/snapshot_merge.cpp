@@ -1,6 +1,7 @@
 #include "io/snapshot_merge.hpp"
 
 #include "io/hdf5_file.hpp"
+#include "io/number_text.hpp"
 #include "io/snapshot.hpp"
 #include "io/snapshot_layout.hpp"
 
@@ -359,12 +360,11 @@ std::string xdmf_text(const fs::path& h5) {
     return std::string("      <Attribute Name=\"") + label + "\" AttributeType=\"" + kind + "\" Center=\"" + center +
            "\">\n        " + item(path, type, precision) + "\n      </Attribute>\n";
   };
-  char tbuf[40];
-  std::snprintf(tbuf, sizeof tbuf, "%.17g", time);
+  const std::string time_text = exact_number_text(time);
   const std::string geometry = "      <Geometry GeometryType=\"XYZ\">\n        " +
                                item("/spheres/position", "Float", 8) + "\n      </Geometry>\n";
   std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n  <Domain>\n";
-  x += "    <Grid Name=\"spheres\" GridType=\"Uniform\">\n      <Time Value=\"" + std::string(tbuf) + "\"/>\n";
+  x += "    <Grid Name=\"spheres\" GridType=\"Uniform\">\n      <Time Value=\"" + time_text + "\"/>\n";
   x += "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(n) +
        "\" NodesPerElement=\"1\">\n        " + item("/spheres/vertex", "Int", 8) + "\n      </Topology>\n";
   x += geometry;
@@ -376,7 +376,7 @@ std::string xdmf_text(const fs::path& h5) {
   x += attribute("body", "Scalar", "Node", "/spheres/body", "Int", 8);
   x += attribute("material", "Scalar", "Node", "/spheres/material", "Int", 4);
   x += "    </Grid>\n";
-  x += "    <Grid Name=\"bonds\" GridType=\"Uniform\">\n      <Time Value=\"" + std::string(tbuf) + "\"/>\n";
+  x += "    <Grid Name=\"bonds\" GridType=\"Uniform\">\n      <Time Value=\"" + time_text + "\"/>\n";
   x += "      <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + std::to_string(nb) +
        "\" NodesPerElement=\"2\">\n        " + item("/bonds/vertices", "Int", 8) + "\n      </Topology>\n";
   x += geometry;
