@@ -332,6 +332,9 @@ void RunOutput::run_finished(const System& system) {
               n, steps, elapsed, elapsed > 0.0 ? n * steps / elapsed : 0.0, system.reducer().size(),
               static_cast<long long>(system.rebuild_count()),
               system.timers.summary().c_str());
+  if (system.lost_spheres() > 0)
+    std::printf("lost: %lld spheres left the domain and were deleted, with %lld bonds (domain.delete_outside)\n",
+                static_cast<long long>(system.lost_spheres()), static_cast<long long>(system.lost_bonds()));
   std::fflush(stdout);
 }
 

@@ -860,7 +860,7 @@ spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
 
 void read_domain(const MapReader& top, spec::Scenario& s) {
   const MapReader m(top.ctx(), top.at("domain"), top.path("domain"));
-  m.allow({"lo", "hi", "periodic"}, "the domain");
+  m.allow({"lo", "hi", "periodic", "delete_outside"}, "the domain");
   s.domain_lo = m.vec3("lo", "m");
   s.domain_hi = m.vec3("hi", "m");
   check_box(m, s.domain_lo, s.domain_hi);
@@ -871,6 +871,7 @@ void read_domain(const MapReader& top, spec::Scenario& s) {
     for (std::size_t i = 0; i < 3; ++i)
       s.periodic[i] = yaml::read_bool(m.ctx(), list[i], element_path(path, i));
   }
+  if (m.has("delete_outside")) s.delete_outside = yaml::read_bool(m.ctx(), m.at("delete_outside"), m.path("delete_outside"));
 }
 
 void read_timestep(const MapReader& top, spec::Scenario& s) {

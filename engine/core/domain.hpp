@@ -13,6 +13,16 @@ struct Domain {
   Vec3 lo{0.0, 0.0, 0.0};
   Vec3 hi{1.0, 1.0, 1.0};
   std::array<bool, 3> periodic{false, false, false};
+  /// Delete spheres whose centre leaves the box on a non-periodic axis (at the next neighbour
+  /// rebuild, with their bonds), as PFC deletes balls that leave its domain. Off, they fly on.
+  bool delete_outside = false;
+
+  /// True if x lies beyond the box on a non-periodic axis.
+  [[nodiscard]] bool outside(const Vec3& x) const {
+    for (int k = 0; k < 3; ++k)
+      if (!periodic[k] && (x[k] < lo[k] || x[k] > hi[k])) return true;
+    return false;
+  }
 
   [[nodiscard]] Vec3 length() const { return hi - lo; }
   [[nodiscard]] bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }

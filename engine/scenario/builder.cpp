@@ -427,6 +427,7 @@ void build_system(const spec::Scenario& sc, System& sys) {
 
   // Domain: as given, or the bounding box of the spheres (non-periodic).
   sys.domain.periodic = sc.periodic;
+  sys.domain.delete_outside = sc.delete_outside;
   if ((sc.domain_hi - sc.domain_lo).minCoeff() > 0.0) {
     sys.domain.lo = sc.domain_lo;
     sys.domain.hi = sc.domain_hi;

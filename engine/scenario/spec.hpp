@@ -410,6 +410,7 @@ struct Scenario {
 
   Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();
   std::array<bool, 3> periodic{false, false, false};
+  bool delete_outside = false;  ///< domain.delete_outside
   Vec3 gravity = Vec3::Zero();
   Timestep timestep;
   MassScaling mass_scaling;

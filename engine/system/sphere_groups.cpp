@@ -2,6 +2,9 @@
 // move and fix sets of spheres, and trim a generated packing to its surface.
 #include "engine/system/system.hpp"
 
+#include <algorithm>
+#include <cstring>
+#include <span>
 #include <stdexcept>
 
 namespace ballast {
@@ -141,6 +144,47 @@ std::int64_t System::remove_marked(const std::vector<std::uint8_t>& keep) {
   p.resize(n);
   rebuild_after_sphere_change();
   return reducer().sum(removed);
+}
+
+void System::delete_spheres_outside() {
+  Particles& p = particles;
+  std::vector<ParticleId> lost;  // stays empty, and unallocated, until a sphere leaves
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    if (domain.outside(p.x[i])) lost.push_back(p.id[i]);
+  if (!reducer().any(!lost.empty())) return;
+
+  // Every rank learns every lost ID: a bond is kept by its first sphere's rank, which need not
+  // own the second.
+  const auto* mine = reinterpret_cast<const char*>(lost.data());
+  std::vector<char> bytes = reducer().gather_to_root(std::span<const char>(mine, lost.size() * sizeof(ParticleId)));
+  reducer().broadcast(bytes);
+  std::vector<ParticleId> ids(bytes.size() / sizeof(ParticleId));
+  std::memcpy(ids.data(), bytes.data(), ids.size() * sizeof(ParticleId));
+  std::sort(ids.begin(), ids.end());
+  const auto is_lost = [&ids](ParticleId id) { return std::binary_search(ids.begin(), ids.end(), id); };
+
+  std::vector<std::uint8_t> keep(bonds.size(), 1);
+  std::int64_t bonds_gone = 0;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    if (!is_lost(bonds.a[k]) && !is_lost(bonds.b[k])) continue;
+    keep[k] = 0;
+    ++bonds_gone;
+  }
+  bonds.keep_only(keep);
+
+  p.drop_ghosts();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (domain.outside(p.x[i])) continue;
+    if (n != i) p.copy_entry(i, n);
+    ++n;
+  }
+  p.n_owned = n;
+  p.resize(n);
+  // The list's indices (and its work estimate) are the old spheres'.
+  neighbors_.first.clear();
+  lost_spheres_ += static_cast<std::int64_t>(ids.size());
+  lost_bonds_ += reducer().sum(bonds_gone);
 }
 
 void System::begin_adding() {

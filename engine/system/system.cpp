@@ -166,6 +166,7 @@ void System::rebuild() {
   if (saved_wall_contacts_.width() != history_width()) saved_wall_contacts_.set_width(history_width());
   save_contact_history(saved_contacts_);
   save_wall_contact_history(saved_wall_contacts_);
+  if (domain.delete_outside) delete_spheres_outside();
   const bool sort = settings.sort_every > 0 && rebuilds_ % static_cast<std::int64_t>(settings.sort_every) == 0;
   rebuild_from_saved(sort);
 }

@@ -174,6 +174,10 @@ class System {
   /// Forces a neighbour rebuild at the next step (after adding or removing spheres).
   void request_rebuild() { rebuild_requested_ = true; }
   [[nodiscard]] std::int64_t rebuild_count() const { return rebuilds_; }
+  /// Spheres deleted because they left the domain (Domain::delete_outside), over all ranks.
+  [[nodiscard]] std::int64_t lost_spheres() const { return lost_spheres_; }
+  /// Their bonds, deleted with them (not failures: they are not in the break log).
+  [[nodiscard]] std::int64_t lost_bonds() const { return lost_bonds_; }
   [[nodiscard]] const NeighborList& neighbors() const { return neighbors_; }
   /// Normal force of pair k of the neighbour list, N (0 if not touching).
   [[nodiscard]] double pair_normal_force(std::size_t k) const { return pair_fn_[k]; }
@@ -292,6 +296,8 @@ class System {
   std::vector<std::size_t> order_;
   Particles sort_scratch_;
   std::int64_t rebuilds_ = 0;
+  std::int64_t lost_spheres_ = 0;
+  std::int64_t lost_bonds_ = 0;
   bool rebuild_requested_ = true;
   bool initialized_ = false;
   bool prepared_ = false;
@@ -318,6 +324,9 @@ class System {
   std::int64_t remove_marked(const std::vector<std::uint8_t>& keep);
   /// After spheres were removed or added: a fresh list (contact history kept) and forces.
   void rebuild_after_sphere_change();
+  /// Deletes the owned spheres beyond the domain (delete_outside) and every bond to them, on any
+  /// rank. Collective; called by a rebuild after the histories are saved by key.
+  void delete_spheres_outside();
   /// Saves the contact histories by key and drops the ghosts, so spheres can be appended.
   void begin_adding();
   /// Rebuilds after spheres [owned_before, n_owned) were appended; returns the count over ranks.

@@ -5,7 +5,9 @@
 # Setup, choices and measured numbers: scenarios/chamber/README.md.
 name: chamber_test1_unreinforced_cyclic
 seed: 2
-domain: {lo: [-0.005, -0.005, -0.005], hi: [0.455, 0.355, 0.52]}
+# A fragment squeezed out past the sleeper is deleted once it leaves the box (it flew to z = 2 m
+# in Test 1 and forced a neighbour rebuild every few steps).
+domain: {lo: [-0.005, -0.005, -0.005], hi: [0.455, 0.355, 0.52], delete_outside: true}
 gravity: [0, 0, -9.81]
 timestep: {safety: 0.8}
 # Density scaling for the quasi-static run: every sphere's inertial mass is raised so that its own

@@ -6,7 +6,9 @@
 # Test 1 (test1_unreinforced.yaml, whose choices are explained there and in README.md).
 name: chamber_test2_geocell_base
 seed: 2
-domain: {lo: [-0.005, -0.005, -0.005], hi: [0.455, 0.355, 0.62]}
+# A fragment squeezed out past the sleeper is deleted once it leaves the box (it flew to z = 2 m
+# in Test 1 and forced a neighbour rebuild every few steps).
+domain: {lo: [-0.005, -0.005, -0.005], hi: [0.455, 0.355, 0.62], delete_outside: true}
 gravity: [0, 0, -9.81]
 timestep: {safety: 0.8}
 mass_scaling: {target_step: 1.0e-5}

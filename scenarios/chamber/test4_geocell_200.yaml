@@ -8,7 +8,9 @@
 # `add_lift` raises the pocket from its nominal 200 mm just clear of the stones under it.
 name: chamber_test4_geocell_200
 seed: 2
-domain: {lo: [-0.005, -0.005, -0.005], hi: [0.455, 0.355, 0.57]}
+# A fragment squeezed out past the sleeper is deleted once it leaves the box (it flew to z = 2 m
+# in Test 1 and forced a neighbour rebuild every few steps).
+domain: {lo: [-0.005, -0.005, -0.005], hi: [0.455, 0.355, 0.57], delete_outside: true}
 gravity: [0, 0, -9.81]
 timestep: {safety: 0.8}
 mass_scaling: {target_step: 1.0e-5}
