@@ -120,6 +120,26 @@ void System::measure_groups() {
     groups_[k].force = Vec3(group_reduce_[3 * k], group_reduce_[3 * k + 1], group_reduce_[3 * k + 2]);
 }
 
+namespace {
+
+/// Drops the ghosts and keeps the owned spheres with keep[i] != 0, in order; returns how many went
+/// on this rank. The caller rebuilds.
+std::int64_t compact_owned(Particles& p, const std::vector<std::uint8_t>& keep) {
+  p.drop_ghosts();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (keep[i] == 0) continue;
+    if (n != i) p.copy_entry(i, n);
+    ++n;
+  }
+  const auto removed = static_cast<std::int64_t>(p.n_owned - n);
+  p.n_owned = n;
+  p.resize(n);
+  return removed;
+}
+
+}  // namespace
+
 std::int64_t System::remove_marked(const std::vector<std::uint8_t>& keep) {
   if (bonds.size() > 0)
     throw std::logic_error("System: spheres can only be removed before bonds are installed");
@@ -128,20 +148,7 @@ std::int64_t System::remove_marked(const std::vector<std::uint8_t>& keep) {
     save_contact_history(saved_contacts_);
     save_wall_contact_history(saved_wall_contacts_);
   }
-  Particles& p = particles;
-  p.drop_ghosts();
-  std::size_t n = 0;
-  std::int64_t removed = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (keep[i] == 0) {
-      ++removed;
-      continue;
-    }
-    if (n != i) p.copy_entry(i, n);
-    ++n;
-  }
-  p.n_owned = n;
-  p.resize(n);
+  const std::int64_t removed = compact_owned(particles, keep);
   rebuild_after_sphere_change();
   return reducer().sum(removed);
 }
@@ -163,24 +170,18 @@ void System::delete_spheres_outside() {
   std::sort(ids.begin(), ids.end());
   const auto is_lost = [&ids](ParticleId id) { return std::binary_search(ids.begin(), ids.end(), id); };
 
-  std::vector<std::uint8_t> keep(bonds.size(), 1);
+  std::vector<std::uint8_t> keep_bond(bonds.size(), 1);
   std::int64_t bonds_gone = 0;
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (!is_lost(bonds.a[k]) && !is_lost(bonds.b[k])) continue;
-    keep[k] = 0;
+    keep_bond[k] = 0;
     ++bonds_gone;
   }
-  bonds.keep_only(keep);
+  bonds.keep_only(keep_bond);
 
-  p.drop_ghosts();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (domain.outside(p.x[i])) continue;
-    if (n != i) p.copy_entry(i, n);
-    ++n;
-  }
-  p.n_owned = n;
-  p.resize(n);
+  std::vector<std::uint8_t> keep(p.n_owned, 1);
+  for (std::size_t i = 0; i < p.n_owned; ++i) keep[i] = domain.outside(p.x[i]) ? 0 : 1;
+  compact_owned(p, keep);
   // The list's indices (and its work estimate) are the old spheres'.
   neighbors_.first.clear();
   lost_spheres_ += static_cast<std::int64_t>(ids.size());
