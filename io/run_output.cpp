@@ -1,12 +1,10 @@
 #include "io/run_output.hpp"
 
 #include "engine/analysis/porosity.hpp"
+#include "io/report/csv_table.hpp"
 
 #include <algorithm>
-#include <array>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <cmath>
 #include <cstring>
 #include <tuple>
@@ -143,32 +141,14 @@ void write_body_table(const fs::path& file, const std::vector<BodyRecord>& bodie
 }
 
 std::vector<BodyRecord> read_body_table(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
-  std::string line;
-  std::getline(in, line);
-  if (line != "body,template_index,template,size,graded_size")
-    throw std::runtime_error(file.string() + ": line 1: expected the header body,template_index,template,size,graded_size");
-  std::vector<BodyRecord> out;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    std::array<std::string, 5> field;
-    std::istringstream row(line);
-    std::size_t n = 0;
-    while (n < field.size() && std::getline(row, field[n], ',')) ++n;
-    BodyRecord b;
-    try {
-      if (n != field.size()) throw std::invalid_argument("fields");
-      b.body = std::stoll(field[0]);
-      b.template_index = std::stoi(field[1]);
-      b.template_name = field[2];
-      b.size = std::stod(field[3]);
-      b.graded_size = std::stod(field[4]);
-    } catch (const std::exception&) {
-      throw std::runtime_error(file.string() + ": line " + std::to_string(number) +
-                               ": expected body,template_index,template,size,graded_size (integer, integer, name, m, m)");
-    }
-    out.push_back(std::move(b));
+  const report::CsvTable table = report::CsvTable::read(file);
+  std::vector<BodyRecord> out(table.rows());
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    out[r].body = static_cast<BodyId>(table.number(r, "body"));
+    out[r].template_index = static_cast<int>(table.number(r, "template_index"));
+    out[r].template_name = table.text(r, "template");
+    out[r].size = table.number(r, "size");
+    out[r].graded_size = table.number(r, "graded_size");
   }
   return out;
 }

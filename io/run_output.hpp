@@ -23,7 +23,7 @@ std::vector<std::string> timeseries_columns(const std::vector<std::string>& wall
 /// post-processing can group a sphere's body by its template.
 /// It is written at the run's start and again at each stage that adds particles.
 void write_body_table(const std::filesystem::path& file, const std::vector<BodyRecord>& bodies);
-/// Reads a table write_body_table wrote; errors name the file and line.
+/// Reads a table write_body_table wrote (as a report::CsvTable: errors name the file and line).
 std::vector<BodyRecord> read_body_table(const std::filesystem::path& file);
 /// Adds the records of `more` for bodies `records` does not list, ordered by body: a restart takes
 /// the bodies its source run added in stages from the source's table.

@@ -201,7 +201,7 @@ TEST(StageParticles, BodiesTableErrorsNameTheLine) {
     (void)read_body_table(file);
     FAIL() << "a short row was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("ballast_bad_bodies.csv: line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ballast_bad_bodies.csv:3"), std::string::npos) << e.what();
   }
 }
 
