@@ -108,7 +108,7 @@ void TimeSeriesWriter::write(const System& system, const StageProgress& progress
 }
 
 BreakLogWriter::BreakLogWriter(const fs::path& file) : out_(open_for_writing(file)) {
-  std::fprintf(out_, "time,step,x,y,z,mode,sigma,tau,bond_radius,id_a,id_b,body\n");
+  std::fprintf(out_, "time,step,x,y,z,mode,sigma,tau,bond_radius,id_a,id_b,body,body_load\n");
 }
 
 BreakLogWriter::~BreakLogWriter() {
@@ -118,10 +118,10 @@ BreakLogWriter::~BreakLogWriter() {
 void BreakLogWriter::write(const std::vector<BreakEvent>& events) {
   if (events.empty()) return;
   for (const BreakEvent& b : events) {
-    std::fprintf(out_, "%.10g,%lld,%.10g,%.10g,%.10g,%s,%.8g,%.8g,%.8g,%lld,%lld,%lld\n", b.time,
+    std::fprintf(out_, "%.10g,%lld,%.10g,%.10g,%.10g,%s,%.8g,%.8g,%.8g,%lld,%lld,%lld,%.8g\n", b.time,
                  static_cast<long long>(b.step), b.position.x(), b.position.y(), b.position.z(),
                  b.mode == BondFailure::tension ? "tension" : "shear", b.sigma, b.tau, b.radius,
-                 static_cast<long long>(b.a), static_cast<long long>(b.b), static_cast<long long>(b.body));
+                 static_cast<long long>(b.a), static_cast<long long>(b.b), static_cast<long long>(b.body), b.body_load);
   }
   std::fflush(out_);
 }

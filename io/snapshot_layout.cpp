@@ -85,7 +85,7 @@ void write_bonds(const h5::File& f, const BondStore& bonds) {
 void write_breaks(const h5::File& f, const std::vector<BreakEvent>& events) {
   f.create_group("/breaks");
   const std::size_t n = events.size();
-  std::vector<double> time(n), sigma(n), tau(n), radius(n), position;
+  std::vector<double> time(n), sigma(n), tau(n), radius(n), load(n), position;
   std::vector<std::int64_t> step(n), a(n), b(n), body(n);
   std::vector<std::uint8_t> mode(n);
   position.reserve(3 * n);
@@ -101,6 +101,7 @@ void write_breaks(const h5::File& f, const std::vector<BreakEvent>& events) {
     a[k] = e.a;
     b[k] = e.b;
     body[k] = e.body;
+    load[k] = e.body_load;
   }
   f.write<double>("/breaks/time", time);
   f.write<std::int64_t>("/breaks/step", step);
@@ -112,6 +113,7 @@ void write_breaks(const h5::File& f, const std::vector<BreakEvent>& events) {
   f.write<std::int64_t>("/breaks/a", a);
   f.write<std::int64_t>("/breaks/b", b);
   f.write<std::int64_t>("/breaks/body", body);
+  f.write<double>("/breaks/body_load", load);
 }
 
 void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds, std::int64_t expected_breaks) {
@@ -158,6 +160,8 @@ void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds
   const auto ea = f.read<std::int64_t>("/breaks/a", 0, m);
   const auto eb = f.read<std::int64_t>("/breaks/b", 0, m);
   const auto ebody = f.read<std::int64_t>("/breaks/body", 0, m);
+  // Snapshots written before the body load was recorded lack it: those breaks read 0.
+  const auto eload = f.exists("/breaks/body_load") ? f.read<double>("/breaks/body_load", 0, m) : std::vector<double>(ebody.size(), 0.0);
   bonds.breaks.resize(time.size());
   for (std::size_t k = 0; k < time.size(); ++k) {
     BreakEvent& e = bonds.breaks[k];
@@ -172,6 +176,7 @@ void read_bonds(const h5::File& f, BondStore& bonds, std::int64_t expected_bonds
     e.a = ea[k];
     e.b = eb[k];
     e.body = ebody[k];
+    e.body_load = eload[k];
   }
 }
 

@@ -21,6 +21,10 @@ struct BreakEvent {
   double radius = 0.0;  ///< bond radius rbar, m
   ParticleId a = 0, b = 0;
   BodyId body = -1;
+  /// Largest normal force any sphere of another body or any wall pressed on this bond's body with
+  /// at the step of the break, N: the "P" of a point-load index P / D^2 read inside a packing
+  /// (System::record_break_loads). 0 for a body nothing touched, or in logs written before it.
+  double body_load = 0.0;
 };
 
 /// Structure-of-arrays bond storage. Bond k joins spheres a[k] < b[k].

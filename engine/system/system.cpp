@@ -339,6 +339,7 @@ void System::compute_forces(double dt) {
   compute_bonds(dt);
   t0 = timers.lap(Phase::bonds, t0);
   compute_wall_contacts(dt);
+  if (breaks_anywhere(breaks_counted_by_walls_)) [[unlikely]] record_break_loads();
   t0 = timers.lap(Phase::walls, t0);
   halo_->reverse_forces(p);
   timers.lap(Phase::halo, t0);
@@ -634,6 +635,7 @@ void System::compute_bonds(double dt) {
   });
   const bool nonlinear = std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(),
                                      [](const ParallelBondLaw& l) { return NonlinearBondParams::of(l).on(); });
+  breaks_before_ = bonds.breaks.size();
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     const double overlap0 = bonds.section[k].overlap0;
     if (bonds.broken[k] && overlap0 <= 0.0) continue;
@@ -734,6 +736,7 @@ void System::compute_wall_contacts(double dt) {
       } else {
         res = evaluate_linear(*law, nrm, overlap, v_rel, 1.0 / p.inv_mass[i], kn, ks, dt, s.shear);
       }
+      s.normal_force = res.force.dot(nrm);
       p.f[i] += res.force;
       p.t[i] -= arm * nrm.cross(res.force);
       wall.force -= res.force;
@@ -749,16 +752,20 @@ void System::compute_wall_contacts(double dt) {
   energy.slip += slip;
   energy.dashpot += dash;
   energy.wall_work += work;
+  breaks_counted_by_walls_ = -1.0;
   if (walls.empty()) return;
-  // Every rank must see the same wall force to move the wall the same way.
-  wall_reduce_.resize(walls.size() * 4);
+  // Every rank must see the same wall force to move the wall the same way. The last slot
+  // counts this step's breaks, so that finding them costs no reduction of its own.
+  wall_reduce_.resize(walls.size() * 4 + 1);
   for (std::size_t w = 0; w < walls.size(); ++w) {
     wall_reduce_[4 * w + 0] = walls[w].force[0];
     wall_reduce_[4 * w + 1] = walls[w].force[1];
     wall_reduce_[4 * w + 2] = walls[w].force[2];
     wall_reduce_[4 * w + 3] = walls[w].contact_stiffness;
   }
+  wall_reduce_.back() = static_cast<double>(bonds.breaks.size() - breaks_before_);
   reducer().sum(wall_reduce_);
+  breaks_counted_by_walls_ = wall_reduce_.back();
   for (std::size_t w = 0; w < walls.size(); ++w) {
     walls[w].force = Vec3(wall_reduce_[4 * w], wall_reduce_[4 * w + 1], wall_reduce_[4 * w + 2]);
     walls[w].contact_stiffness = wall_reduce_[4 * w + 3];

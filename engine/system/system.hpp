@@ -203,6 +203,7 @@ class System {
     bool used = false;
     Vec3 shear = Vec3::Zero();
     std::array<double, ContactEffects::history_size> extra{};  ///< effect history
+    double normal_force = 0.0;  ///< of this step, N (compression positive); not history
   };
   static constexpr int wall_slots = 4;
   /// The contact law of one sphere pair with its stiffnesses (law nullptr: no interaction).
@@ -265,6 +266,12 @@ class System {
   /// non-linear normal force), J.
   [[nodiscard]] double bond_energy(std::size_t k) const;
   void compute_wall_contacts(double dt);
+  /// True on every rank if some rank logged a break since `breaks_before_`; `counted_by_walls`
+  /// is the global count the wall reduction carried (-1 when there are no walls).
+  [[nodiscard]] bool breaks_anywhere(double counted_by_walls) const;
+  /// Sets BreakEvent::body_load of the breaks logged since `breaks_before_` (break_loads.cpp).
+  /// Collective; runs only on steps with a break.
+  void record_break_loads();
   void first_half_kick_and_drift();
   /// Sums the unbalanced force, applies local damping and the second half kick in one pass.
   void damp_and_second_half_kick();
@@ -281,6 +288,10 @@ class System {
   NeighborList neighbors_;
   std::vector<Vec3> pair_shear_;
   std::vector<double> pair_fn_;
+  std::size_t breaks_before_ = 0;     ///< bonds.breaks.size() when this step's bonds began
+  double breaks_counted_by_walls_ = -1.0;  ///< this step's global break count, from the wall sum
+  std::vector<BodyId> broken_bodies_;  ///< scratch of record_break_loads()
+  std::vector<double> body_loads_;     ///< scratch of record_break_loads()
   int effect_width_ = 0;            ///< ContactEffects::history_size when an effect is on, else 0
   std::vector<double> pair_extra_;  ///< effect history, effect_width_ per pair
   std::vector<WallCandidate> wall_candidates_;

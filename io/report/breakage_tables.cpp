@@ -31,8 +31,17 @@ std::vector<BreakRecord> break_records(const CsvTable& t) {
     b.a = static_cast<std::int64_t>(t.number(r, "id_a"));
     b.b = static_cast<std::int64_t>(t.number(r, "id_b"));
     b.body = static_cast<std::int64_t>(t.number(r, "body"));
+    if (t.has("body_load")) b.body_load = t.number(r, "body_load");
   }
   return out;
+}
+
+void add_point_load_index(std::vector<BreakRecord>& breaks, const std::map<std::int64_t, double>& size_of) {
+  for (BreakRecord& b : breaks) {
+    const auto it = size_of.find(b.body);
+    if (b.body_load < 0.0 || it == size_of.end() || it->second <= 0.0) continue;
+    b.point_load_index = b.body_load / (it->second * it->second);
+  }
 }
 
 void BreakStats::add(const BreakRecord& b) {
@@ -41,6 +50,10 @@ void BreakStats::add(const BreakRecord& b) {
   mean_tau += b.tau;
   mean_strength += std::max(b.sigma, b.tau);
   mean_diameter += 2.0 * b.radius;
+  if (b.point_load_index >= 0.0) {
+    ++indexed;
+    mean_point_load_index += b.point_load_index;
+  }
 }
 
 void BreakStats::finish() {
@@ -50,6 +63,7 @@ void BreakStats::finish() {
   mean_tau /= n;
   mean_strength /= n;
   mean_diameter /= n;
+  if (indexed > 0) mean_point_load_index /= static_cast<double>(indexed);
 }
 
 std::vector<BreakStats> by_layer(const std::vector<BreakRecord>& breaks, double floor_z, const std::vector<double>& edges) {

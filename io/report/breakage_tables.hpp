@@ -21,18 +21,26 @@ struct BreakRecord {
   double sigma = 0.0, tau = 0.0;  ///< normal and shear stress at failure, Pa
   double radius = 0.0;            ///< bond radius, m
   std::int64_t a = 0, b = 0, body = -1;
+  double body_load = -1.0;  ///< N (BreakEvent::body_load); -1 where breaks.csv has no such column
+  /// body_load / D^2 with D the body's enclosing-sphere diameter (bodies.csv), Pa; -1 unknown.
+  double point_load_index = -1.0;
 };
 
 /// Reads the rows of breaks.csv (as written by io/run_output.cpp).
 std::vector<BreakRecord> break_records(const CsvTable& breaks);
+/// Sets point_load_index of the breaks whose body has a size in `size_of` (body -> D, m).
+void add_point_load_index(std::vector<BreakRecord>& breaks, const std::map<std::int64_t, double>& size_of);
 
 /// Count and means of one group of breaks. Failure strength = max(sigma, tau) of each break,
-/// the stress that reached its strength (sigma for tension, tau for shear failures).
+/// the stress that reached its strength (sigma for tension, tau for shear failures). The
+/// point-load index is averaged over the breaks that have one (`indexed` of them).
 struct BreakStats {
   std::string label;
   std::int64_t count = 0;
   double mean_sigma = 0.0, mean_tau = 0.0, mean_strength = 0.0;  ///< Pa (0 without breaks)
   double mean_diameter = 0.0;                                      ///< 2 rbar, m
+  std::int64_t indexed = 0;
+  double mean_point_load_index = 0.0;  ///< Pa (0 when no break has one)
   void add(const BreakRecord& b);
   void finish();  ///< turns the sums into means
 };

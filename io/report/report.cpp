@@ -92,13 +92,15 @@ std::vector<BreakRecord> breaks_between(const std::vector<BreakRecord>& all, std
 
 std::vector<std::string> stats_row(const std::string& phase, const BreakStats& s) {
   return {phase, s.label, std::to_string(s.count), fixed(s.mean_sigma * 1e-3, 1), fixed(s.mean_tau * 1e-3, 1),
-          fixed(s.mean_strength * 1e-3, 1), fixed(s.mean_diameter * 1e3, 3)};
+          fixed(s.mean_strength * 1e-3, 1), fixed(s.mean_diameter * 1e3, 3),
+          s.indexed > 0 ? fixed(s.mean_point_load_index * 1e-3, 1) : std::string("n/a")};
 }
 
 const std::vector<std::string> stats_header = {"phase", "group", "breakages", "mean sigma (kPa)", "mean tau (kPa)",
-                                               "mean failure strength max(sigma; tau) (kPa)", "mean breakage diameter (mm)"};
+                                               "mean failure strength max(sigma; tau) (kPa)", "mean breakage diameter (mm)",
+                                               "mean point-load index P/D^2 at break (kPa)"};
 const std::vector<std::string> stats_columns = {"phase", "group", "breakages", "mean_sigma_kPa", "mean_tau_kPa",
-                                                "mean_strength_kPa", "mean_diameter_mm"};
+                                                "mean_strength_kPa", "mean_diameter_mm", "mean_point_load_index_kPa"};
 
 void monotonic_section(const RunContext& run, const std::vector<BreakRecord>& breaks, ReportSink& out) {
   out.line("## 1. Sleeper stress vs settlement (monotonic)");
@@ -253,7 +255,7 @@ void breakage_section(const RunContext& run, const std::vector<BreakRecord>& bre
     out.line();
     return;
   }
-  out.line("Layer = height of the broken bond's centre above the floor (z = " + fmt(run.floor_z) + " m). Failure strength = max(sigma, tau) of each break: the bond stress that reached its strength (sigma for tension, tau for shear failures); both means are given too. Breakage diameter = 2 x bond radius. Shape = the template of the broken bond's body (bodies.csv). Note: these are bond stresses (MPa scale); the seed's 'failure strength' (~1,000-1,400 kPa) is not defined the same way.");
+  out.line("Layer = height of the broken bond's centre above the floor (z = " + fmt(run.floor_z) + " m). Failure strength = max(sigma, tau) of each break: the bond stress that reached its strength (sigma for tension, tau for shear failures); both means are given too. Breakage diameter = 2 x bond radius. Shape = the template of the broken bond's body (bodies.csv). Note: these are bond stresses (MPa scale); the seed's 'failure strength' (~1,000-1,400 kPa) is not defined the same way. Point-load index = P / D^2 with P the largest normal force another body or a wall pressed on the broken body with at the step of the break (breaks.csv body_load) and D its enclosing-sphere diameter (bodies.csv size): the reading of the point-load calibration (scenarios/calibration), taken inside the packing; 'n/a' for runs whose breaks.csv predates it.");
   out.line();
   std::vector<std::pair<std::string, std::vector<BreakRecord>>> phases = {{"whole run", breaks}};
   std::int64_t a = 0, b = 0;
@@ -324,6 +326,7 @@ void timeseries_sections(const RunContext& run, ReportSink& out) {
   const auto templates = run.template_of();
   for (const auto& b : all)
     if (templates.empty() || templates.count(b.body) != 0) breaks.push_back(b);
+  add_point_load_index(breaks, run.size_of());
   out.summary().breaks_ballast = static_cast<std::int64_t>(breaks.size());
   if (breaks.size() < all.size()) {
     out.line("Sections 1-5 count the breakages of ballast bonds (bodies listed in bodies.csv): " + std::to_string(breaks.size()) +

@@ -25,6 +25,14 @@ std::map<std::int64_t, std::string> RunContext::template_of() const {
   return out;
 }
 
+std::map<std::int64_t, double> RunContext::size_of() const {
+  std::map<std::int64_t, double> out;
+  if (!bodies) return out;
+  for (std::size_t r = 0; r < bodies->rows(); ++r)
+    out[static_cast<std::int64_t>(bodies->number(r, "body"))] = bodies->number(r, "size");
+  return out;
+}
+
 namespace {
 
 std::optional<CsvTable> optional_table(const fs::path& file) {

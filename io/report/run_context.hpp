@@ -57,6 +57,7 @@ struct RunContext {
   std::vector<std::optional<LinearContactLaw>> laws;
   [[nodiscard]] const LinearContactLaw* law(MaterialIndex a, MaterialIndex b) const;
   [[nodiscard]] std::map<std::int64_t, std::string> template_of() const;  ///< body -> template label
+  [[nodiscard]] std::map<std::int64_t, double> size_of() const;  ///< body -> enclosing-sphere diameter, m
 };
 
 /// Reads RUN_DIR; throws std::runtime_error (or io::InputError for a bad scenario) naming the
