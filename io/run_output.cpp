@@ -271,6 +271,14 @@ void RunOutput::progress_line(const System& system, const StageProgress& progres
               progress.fraction >= 0.0 ? (std::to_string(static_cast<int>(100.0 * progress.fraction)) + "%").c_str() : "",
               rate, rate * spheres_, duration_text(eta).c_str());
   if (progress.solve_ratio >= 0.0) std::printf("  ratio %.3g", progress.solve_ratio);
+  // The load cycle under way, from the first wall with a cyclic target (counted from 1).
+  for (const Wall& w : system.walls) {
+    const WallDrive& d = w.drive();
+    const bool cyclic = d.kind == WallDrive::Kind::servo || d.kind == WallDrive::Kind::cycle_servo;
+    if (!cyclic || !(d.cyclic_frequency > 0.0) || !(d.cyclic_amplitude != 0.0)) continue;
+    std::printf("  cycle %lld", static_cast<long long>(std::floor((system.time - d.start_time) * d.cyclic_frequency + 1e-9)) + 1);
+    break;
+  }
   std::printf("\n");
   std::fflush(stdout);
 }

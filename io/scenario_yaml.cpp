@@ -617,7 +617,7 @@ spec::WallGeometry read_geometry(const MapReader& m, std::size_t kind) {
 // `wall_area` is the default servo area (the wall's own area, 0 if it has none).
 spec::WallMotion read_motion(const MapReader& m, double wall_area) {
   using Kind = spec::WallMotion::Kind;
-  static const std::vector<std::string> kinds{"fixed", "velocity", "sinusoid", "servo"};
+  static const std::vector<std::string> kinds{"fixed", "velocity", "sinusoid", "servo", "cycle_servo"};
   spec::WallMotion w;
   w.kind = static_cast<Kind>(m.choice("type", kinds));
   const std::string what = "motion type '" + kinds[static_cast<std::size_t>(w.kind)] + "'";
@@ -655,6 +655,24 @@ spec::WallMotion read_motion(const MapReader& m, double wall_area) {
       w.cyclic_frequency = m.number_or("cyclic_frequency", Range::non_negative, "Hz", 0.0);
       if (w.cyclic_amplitude > 0.0 && !(w.cyclic_frequency > 0.0))
         m.fail("cyclic_frequency", "a cyclic_amplitude needs a positive cyclic_frequency");
+      break;
+    case Kind::cycle_servo:
+      m.allow({"type", "direction", "target_force", "target_stress", "area", "max_speed", "cyclic_amplitude",
+               "cyclic_frequency", "travel_amplitude"},
+              what);
+      w.direction = m.direction("direction");
+      if (m.has("target_force") == m.has("target_stress"))
+        m.fail(m.has("target_stress") ? "target_stress" : "",
+               "give exactly one of target_force or target_stress (the mean of the cycle)");
+      w.target_force = m.opt_number("target_force", Range::non_negative, "N");
+      w.target_stress = m.opt_number("target_stress", Range::non_negative, "Pa");
+      w.area = m.number_or("area", Range::non_negative, "m^2", wall_area);
+      if (w.target_stress && !(w.area > 0.0))
+        m.fail("area", "a stress target needs a positive area (here or on the wall)");
+      w.max_speed = m.number_or("max_speed", Range::non_negative, "m/s", 0.0);
+      w.cyclic_amplitude = m.number("cyclic_amplitude", Range::positive, w.target_force ? "N" : "Pa");
+      w.cyclic_frequency = m.number("cyclic_frequency", Range::positive, "Hz");
+      w.travel_amplitude = m.number("travel_amplitude", Range::positive, "m");
       break;
   }
   return w;

@@ -220,6 +220,9 @@ void read_snapshot_state(const fs::path& file, RestoredState& state, ResumePoint
       r.drive.cyclic_frequency = d[12];
       r.drive.gain = d[13];
       r.drive.max_speed = d[14];
+      const double* c = &w.cycle_servo[k * layout::cycle_servo_columns];
+      r.drive.travel_amplitude = c[0];
+      r.cycle_servo = CycleServoState::unpacked(c + 1);
     }
     state.step = h.step;
     state.time = h.time;

@@ -227,6 +227,9 @@ WallTable wall_table(const std::vector<Wall>& walls) {
     put3(t.drive, d.direction);
     t.drive.insert(t.drive.end(), {d.amplitude, d.frequency, d.phase, d.start_time, d.target_force,
                                    d.cyclic_amplitude, d.cyclic_frequency, d.gain, d.max_speed});
+    t.cycle_servo.push_back(d.travel_amplitude);
+    const std::vector<double> state = w.cycle_servo().packed();
+    t.cycle_servo.insert(t.cycle_servo.end(), state.begin(), state.end());
   }
   return t;
 }
@@ -243,6 +246,7 @@ void write_walls(const h5::File& f, const WallTable& t) {
   f.write<double>("/walls/placement", t.placement, 9);  // offset, lo, hi of the geometry (restart)
   f.write<double>("/walls/drive", t.drive, drive_columns.size());
   f.write_strings("/walls/drive_columns", drive_columns);
+  f.write<double>("/walls/cycle_servo", t.cycle_servo, cycle_servo_columns);
 }
 
 WallTable read_walls(const h5::File& f) {
@@ -263,6 +267,16 @@ WallTable read_walls(const h5::File& f) {
                                          : std::vector<std::uint8_t>(static_cast<std::size_t>(n), 1);
   t.placement = f.read<double>("/walls/placement", 9, n);
   t.drive = f.read<double>("/walls/drive", drive_columns.size(), n);
+  // Snapshots from before the cycle servo: no wall had one.
+  if (f.exists("/walls/cycle_servo")) {
+    t.cycle_servo = f.read<double>("/walls/cycle_servo", cycle_servo_columns, n);
+  } else {
+    const std::vector<double> fresh = CycleServoState{}.packed();
+    for (std::int64_t k = 0; k < n; ++k) {
+      t.cycle_servo.push_back(0.0);
+      t.cycle_servo.insert(t.cycle_servo.end(), fresh.begin(), fresh.end());
+    }
+  }
   return t;
 }
 

@@ -30,7 +30,9 @@ inline const std::vector<std::string> drive_columns = {
     "frequency", "phase", "start_time", "target_force", "cyclic_amplitude", "cyclic_frequency", "gain",
     "max_speed"};
 /// Names of WallDrive::Kind values, by value.
-inline const std::vector<std::string> drive_kinds = {"fixed", "velocity", "sinusoid", "servo"};
+inline const std::vector<std::string> drive_kinds = {"fixed", "velocity", "sinusoid", "servo", "cycle_servo"};
+/// Columns of /walls/cycle_servo: the drive's travel_amplitude, then CycleServoState::packed().
+inline constexpr std::size_t cycle_servo_columns = 1 + CycleServoState::packed_size;
 
 /// Contact histories as flat arrays (keys and three shear components each).
 struct HistoryTable {
@@ -45,6 +47,7 @@ struct WallTable {
   std::vector<std::string> name, kind;
   std::vector<double> displacement, velocity, force;  ///< 3 per wall
   std::vector<double> drive;                          ///< drive_columns per wall
+  std::vector<double> cycle_servo;                    ///< cycle_servo_columns per wall
   std::vector<double> contact_stiffness;              ///< N/m, for servo gains on restart
   std::vector<double> placement;                      ///< 9 per wall: geometry offset, lo, hi
   std::vector<std::uint8_t> enabled;                  ///< 1 = in the contact search

@@ -209,12 +209,14 @@ WallDrive make_drive(const spec::WallMotion& m, double area, double time) {
   d.gain = m.gain;
   d.max_speed = m.max_speed;
   d.cyclic_frequency = m.cyclic_frequency;
+  d.travel_amplitude = m.travel_amplitude;
   switch (m.kind) {
     case spec::WallMotion::Kind::fixed: d.kind = WallDrive::Kind::fixed; break;
     case spec::WallMotion::Kind::velocity: d.kind = WallDrive::Kind::velocity; break;
     case spec::WallMotion::Kind::sinusoid: d.kind = WallDrive::Kind::sinusoid; break;
-    case spec::WallMotion::Kind::servo: {
-      d.kind = WallDrive::Kind::servo;
+    case spec::WallMotion::Kind::servo:
+    case spec::WallMotion::Kind::cycle_servo: {
+      d.kind = m.kind == spec::WallMotion::Kind::servo ? WallDrive::Kind::servo : WallDrive::Kind::cycle_servo;
       const double a = m.area > 0.0 ? m.area : area;
       if (m.target_force) {
         d.target_force = *m.target_force;

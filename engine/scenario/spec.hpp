@@ -250,7 +250,7 @@ using WallGeometry = std::variant<PlaneGeometry, PolygonGeometry, MeshGeometry, 
 
 /// How a wall moves.
 struct WallMotion {
-  enum class Kind { fixed, velocity, sinusoid, servo };
+  enum class Kind { fixed, velocity, sinusoid, servo, cycle_servo };
   Kind kind = Kind::fixed;
   Vec3 velocity = Vec3::Zero();  ///< velocity, and the mean velocity of a sinusoid, m/s
   // Sinusoid: v(t) = velocity + amplitude * direction * sin(2 pi frequency (t - t0) + phase)
@@ -268,6 +268,9 @@ struct WallMotion {
   /// Time-varying target: stress(t) = target + cyclic_amplitude sin(2 pi cyclic_frequency t)
   double cyclic_amplitude = 0.0;
   double cyclic_frequency = 0.0;
+  /// Cycle servo (engine/walls/cycle_servo.hpp): the same cyclic target, met by a sinusoidal
+  /// travel corrected once per cycle; the first cycle's travel amplitude, m.
+  double travel_amplitude = 0.0;
 };
 
 /// A wall: a rigid surface that moves as prescribed.

@@ -45,6 +45,7 @@ void System::restore(const RestoredState& s) {
     walls[k].force = w.force;
     walls[k].contact_stiffness = w.contact_stiffness;
     walls[k].set_drive(w.drive);
+    walls[k].restore_cycle_servo(w.cycle_servo);
     walls[k].set_enabled(w.enabled);
   }
   particles = s.particles;

@@ -24,6 +24,7 @@ struct RestoredWall {
   Vec3 force = Vec3::Zero();
   double contact_stiffness = 0.0;
   WallDrive drive;
+  CycleServoState cycle_servo;  ///< a cycle servo's path and fit (default for other drives)
   bool enabled = true;
 };
 

@@ -37,6 +37,11 @@ void Wall::update_velocity(double time, double dt) {
       velocity_ = speed * drive_.direction;
       break;
     }
+    case WallDrive::Kind::cycle_servo:
+      velocity_ = cycle_servo_speed(drive_, cycle_servo_, time, dt, displacement_.dot(drive_.direction),
+                                    resisting_force()) *
+                  drive_.direction;
+      break;
   }
 }
 

@@ -2,6 +2,7 @@
 // A rigid wall: geometry, material, prescribed or servo-controlled motion, and the contact force
 // the spheres exert on it (reduced over ranks, so every rank moves it the same way).
 
+#include "engine/walls/cycle_servo.hpp"
 #include "engine/walls/geometry.hpp"
 
 #include <string>
@@ -10,7 +11,7 @@ namespace ballast {
 
 /// How a wall's velocity is chosen each step.
 struct WallDrive {
-  enum class Kind { fixed, velocity, sinusoid, servo };
+  enum class Kind { fixed, velocity, sinusoid, servo, cycle_servo };
   Kind kind = Kind::fixed;
   Vec3 velocity = Vec3::Zero();   ///< constant part, m/s
   Vec3 direction = Vec3::UnitZ();  ///< sinusoid and servo axis (unit)
@@ -24,6 +25,9 @@ struct WallDrive {
   double cyclic_frequency = 0.0;   ///< Hz
   double gain = 0.0;               ///< m/(N s); 0 = 0.5 / (k_contacts dt), PFC's servo form
   double max_speed = 0.0;          ///< m/s; 0 = unlimited
+  // Cycle servo (cycle_servo.hpp): force target_force + cyclic_amplitude sin(2 pi f t) reached
+  // by a sinusoidal travel corrected once per cycle; this is the first cycle's travel amplitude.
+  double travel_amplitude = 0.0;   ///< m
 
   /// Target force of a servo at time t, N.
   [[nodiscard]] double target_at(double t) const;
@@ -42,7 +46,14 @@ class Wall {
   [[nodiscard]] const Vec3& velocity() const { return velocity_; }
   [[nodiscard]] const Vec3& displacement() const { return displacement_; }
   [[nodiscard]] const WallDrive& drive() const { return drive_; }
-  void set_drive(const WallDrive& d) { drive_ = d; }
+  /// A new drive starts afresh (a cycle servo from its first cycle).
+  void set_drive(const WallDrive& d) {
+    drive_ = d;
+    cycle_servo_ = CycleServoState{};
+  }
+  [[nodiscard]] const CycleServoState& cycle_servo() const { return cycle_servo_; }
+  /// A restart puts back the cycle servo's state after set_drive().
+  void restore_cycle_servo(const CycleServoState& s) { cycle_servo_ = s; }
   /// A disabled wall is skipped by the contact search (PFC's `wall delete`, undone by enabling it
   /// again); it still moves with its drive. Changing the flag needs a neighbour rebuild.
   [[nodiscard]] bool enabled() const { return enabled_; }
@@ -83,6 +94,7 @@ class Wall {
   WallGeometry geometry_;
   double area_;
   WallDrive drive_;
+  CycleServoState cycle_servo_;
   bool enabled_ = true;
   Vec3 axis_ = Vec3::UnitZ();
   Vec3 velocity_ = Vec3::Zero();

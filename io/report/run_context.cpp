@@ -103,7 +103,7 @@ RunContext read_run(const ReportOptions& o) {
     const spec::WallMotion* m = sleeper_motion(st, o.sleeper);
     if (m == nullptr) continue;
     if (c.monotonic.empty() && o.monotonic_stage.empty() && m->kind == spec::WallMotion::Kind::velocity) c.monotonic = st.name;
-    if (c.cyclic.empty() && o.cyclic_stage.empty() && m->kind == spec::WallMotion::Kind::servo && m->cyclic_amplitude != 0.0) {
+    if (c.cyclic.empty() && o.cyclic_stage.empty() && (m->kind == spec::WallMotion::Kind::servo || m->kind == spec::WallMotion::Kind::cycle_servo) && m->cyclic_amplitude != 0.0) {
       c.cyclic = st.name;
       c.cyclic_frequency = m->cyclic_frequency;
     }

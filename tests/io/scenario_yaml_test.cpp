@@ -180,6 +180,27 @@ TEST(ScenarioYaml, FullScenarioParsesIntoExpectedValues) {
   EXPECT_DOUBLE_EQ(s.output.progress_seconds, 2.5);
 }
 
+TEST(ScenarioYaml, CycleServoNeedsItsFirstTravelAmplitude) {
+  const std::string servo = "top: {type: servo, direction: [0, 0, -1], target_stress: 2e5, max_speed: 0.1, cyclic_amplitude: 5e4, cyclic_frequency: 5}";
+  const std::string cycle =
+      "top: {type: cycle_servo, direction: [0, 0, -1], target_stress: 2e5, cyclic_amplitude: 5e4, cyclic_frequency: 5, "
+      "travel_amplitude: 4e-4}";
+  const spec::Scenario s = parse_scenario(replaced(servo, cycle), file_name);
+  const spec::WallMotion& m = s.stages[1].wall_motion[0].second;
+  EXPECT_EQ(m.kind, spec::WallMotion::Kind::cycle_servo);
+  EXPECT_DOUBLE_EQ(m.travel_amplitude, 4e-4);
+  EXPECT_DOUBLE_EQ(m.area, 0.5);
+  const int line = line_of(full_scenario, servo);
+  auto edited = [](std::string text, const std::string& from, const std::string& to) {
+    return text.replace(text.find(from), from.size(), to);
+  };
+  std::string msg = expect_error(replaced(servo, edited(cycle, ", travel_amplitude: 4e-4", "")),
+                                 "stages[1].wall_motion.top.travel_amplitude", line);
+  msg = expect_error(replaced(servo, edited(cycle, "travel_amplitude: 4e-4", "travel_amplitude: 4e-4, gain: 1")),
+                     "stages[1].wall_motion.top.gain", line);
+  EXPECT_NE(msg.find("cycle_servo"), std::string::npos) << msg;
+}
+
 TEST(ScenarioYaml, DefaultsForOptionalSections) {
   const spec::Scenario s = parse_scenario(
       "name: tiny\ndomain: {lo: [0,0,0], hi: [1,1,1]}\nmaterials: [{name: m, density: 1000}]\n"

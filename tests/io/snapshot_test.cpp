@@ -54,6 +54,8 @@ class SnapshotTest : public ::testing::Test {
     bonds_ = static_cast<std::int64_t>(system.bonds.size());
     final_ = by_id(system.particles);
     final_step_ = system.step;
+    final_walls_.clear();
+    for (const Wall& w : system.walls) final_walls_.push_back(w.displacement());
     return sc;
   }
 
@@ -70,6 +72,7 @@ class SnapshotTest : public ::testing::Test {
   std::int64_t spheres_ = 0, bonds_ = 0;
   std::map<ParticleId, std::array<double, 9>> final_;
   std::int64_t final_step_ = 0;
+  std::vector<Vec3> final_walls_;  ///< wall displacements at the end
 };
 
 TEST_F(SnapshotTest, WritesOneFilePerStepWithHeader) {
@@ -249,6 +252,42 @@ TEST_F(SnapshotTest, RestartKeepsTheNonlinearBondState) {
     for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
     EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
   }
+}
+
+TEST_F(SnapshotTest, RestartKeepsTheCycleServoState) {
+  // The top platen, lowered onto the block (whose top is at 0.0753197 m), cycles its force at
+  // 10 kHz (83 steps a cycle) while the bottom one stays; the snapshot at step 100 falls inside
+  // the second cycle, so the servo's path and its half-summed fit must travel with it.
+  const spec::Scenario sc = run(200, 100, true,
+                                {"walls.1.point=[0, 0, 0.0753195]", "stages.1.wall_motion.bottom={type: fixed}",
+                                 "stages.1.wall_motion.top={type: cycle_servo, direction: [0, 0, -1], target_force: 200, "
+                                 "cyclic_amplitude: 150, cyclic_frequency: 1.0e4, travel_amplitude: 1.0e-7}"});
+  const auto reference = final_;
+  System system;
+  build_system(sc, system);
+  RestoredState state;
+  ResumePoint at;
+  read_restart(snapshot_step_dir(dir_, 100), 0, 1, sc, state, at);
+  ASSERT_EQ(state.walls.size(), 2u);
+  EXPECT_EQ(state.walls[1].drive.kind, WallDrive::Kind::cycle_servo);
+  EXPECT_DOUBLE_EQ(state.walls[1].drive.travel_amplitude, 1e-7);
+  EXPECT_EQ(state.walls[1].cycle_servo.cycle, 1);
+  EXPECT_TRUE(state.walls[1].cycle_servo.has_met);
+  EXPECT_GT(state.walls[1].cycle_servo.normal[0], 0.0);  // samples of the cycle under way
+  EXPECT_GT(state.walls[1].force.z(), 1.0) << "the platen must press the block for the comparison to mean anything";
+  system.restore(state);
+  ScenarioRunner runner(sc, system);
+  SnapshotWriter writer(sc, dir_ / "restart", true, true);
+  ObserverFanOut fan;
+  fan.add(writer);
+  runner.resume(fan, at);
+  EXPECT_EQ(system.step, final_step_);
+  const auto restarted = by_id(system.particles);
+  ASSERT_EQ(restarted.size(), reference.size());
+  std::size_t differ = 0;
+  for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
+  EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
+  EXPECT_EQ(system.walls[1].displacement(), final_walls_[1]);
 }
 
 TEST_F(SnapshotTest, RestartOnAnotherRankCountTakesTheWholeModelAndRefusesOtherScenarios) {
