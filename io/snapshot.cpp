@@ -2,6 +2,7 @@
 
 #include "io/build_info.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/scenario_branch.hpp"
 #include "io/snapshot_layout.hpp"
 
 #include <fcntl.h>
@@ -256,7 +257,7 @@ void add_ledger(EnergyLedger& into, const EnergyLedger& e) {
 }  // namespace
 
 void read_restart(const fs::path& step_dir, int rank, int ranks, const spec::Scenario& scenario,
-                  RestoredState& state, ResumePoint& at) {
+                  RestoredState& state, ResumePoint& at, bool branch) {
   auto require_file = [&](const fs::path& file) {
     std::error_code ec;
     if (fs::is_regular_file(file, ec)) return;
@@ -267,9 +268,23 @@ void read_restart(const fs::path& step_dir, int rank, int ranks, const spec::Sce
   const fs::path first = snapshot_rank_file(step_dir, 0);
   require_file(first);
   const SnapshotHeader h0 = read_snapshot_header(first);
-  if (h0.scenario_hash != scenario_hash(scenario))
-    throw SnapshotError(first.string() + ": written for another scenario text or other --set overrides (hash " +
-                        h0.scenario_hash + ", this run " + scenario_hash(scenario) + ")");
+  if (h0.scenario_hash != scenario_hash(scenario)) {
+    if (!branch)
+      throw SnapshotError(first.string() + ": written for another scenario text or other --set overrides (hash " +
+                          h0.scenario_hash + ", this run " + scenario_hash(scenario) +
+                          "); --branch continues it if the two agree up to its stage");
+    const h5::File f = h5::File::open(first);
+    const auto text = f.read_strings("/scenario/text");
+    const ScenarioText from{text.empty() ? std::string() : text.front(), f.read_strings("/scenario/overrides"),
+                            first.string() + " (its scenario)"};
+    const ScenarioText to{scenario.source_text, scenario.overrides, scenario.source_file};
+    const auto stage = static_cast<std::size_t>(f.int_attribute("stage_index"));
+    const std::string differs = branch_difference(from, to, stage);
+    if (!differs.empty())
+      throw SnapshotError(first.string() + ": cannot branch from it: " + differs + " differs between its scenario and " +
+                          scenario.source_file + ", and the snapshot is in stage " + std::to_string(stage + 1) +
+                          " (stages up to it, and every key but name, output, measure and stages, must agree)");
+  }
   const int writers = h0.ranks;
   // At the writer's rank count each rank reads its own file first, so spheres keep their order
   // and the continuation is bit-identical. At another rank count every rank takes the whole

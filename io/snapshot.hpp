@@ -65,9 +65,10 @@ void read_snapshot_state(const std::filesystem::path& file, RestoredState& state
 /// Reads the snapshot directory `step_dir` for rank `rank` of a restart of `scenario` at `ranks`
 /// ranks: the rank count and scenario hash must match (errors name the file). The state holds
 /// every rank's spheres, bonds and histories (the halo keeps this rank's part) and this rank's
-/// break log.
+/// break log. With `branch` the snapshot may come from another scenario that agrees with this
+/// one up to the stage the snapshot is in (scenario_branch.hpp).
 void read_restart(const std::filesystem::path& step_dir, int rank, int ranks, const spec::Scenario& scenario,
-                  RestoredState& state, ResumePoint& at);
+                  RestoredState& state, ResumePoint& at, bool branch = false);
 
 /// Reads and checks the header of a rank or merged file; throws SnapshotError naming the file.
 SnapshotHeader read_snapshot_header(const std::filesystem::path& file);

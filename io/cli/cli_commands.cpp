@@ -26,7 +26,7 @@ namespace {
 constexpr const char* usage_text =
     "usage:\n"
     "  ballast run SCENARIO.yaml [--set key.path=value]... [--output DIR] [--overwrite] [--quiet]\n"
-    "              [--restart RUN_DIR/snapshots/step_NNNNNNNNN]\n"
+    "              [--restart RUN_DIR/snapshots/step_NNNNNNNNN [--branch]]\n"
     "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
     "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast calibrate CALIBRATION.yaml [--output DIR] [--overwrite] [--quiet]\n"
@@ -45,6 +45,8 @@ constexpr const char* usage_text =
     "  --restart  continue from a snapshot of the same scenario and overrides; at the rank count\n"
     "             that wrote it the continuation is bit-identical, at another it agrees within\n"
     "             the 1-vs-N-rank tolerance\n"
+    "  --branch   with --restart: the snapshot may come from another scenario that agrees with\n"
+    "             this one up to the stage it was written in (later stages may differ)\n"
     "  --overwrite  replace the files of an earlier run in the output directory (merge: earlier\n"
     "             merged files)\n"
     "  calibrate  searches the calibration file's scenario parameters to hit its measure targets;\n"
@@ -71,6 +73,7 @@ struct Options {
   std::vector<std::string> overrides;
   std::string output;
   std::string restart;
+  bool branch = false;
   bool overwrite = false;
   bool quiet = false;
 };
@@ -88,6 +91,7 @@ Options parse_options(const std::vector<std::string>& args, bool allow_run_flags
     else if (allow_run_flags && a == "--output") o.output = value("--output");
     else if (allow_run_flags && a == "--overwrite") o.overwrite = true;
     else if (allow_run_flags && a == "--restart") o.restart = value("--restart");
+    else if (allow_run_flags && a == "--branch") o.branch = true;
     else if (allow_run_flags && a == "--quiet") o.quiet = true;
     else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
     else if (o.scenario.empty()) o.scenario = a;
@@ -135,6 +139,8 @@ int run_run(const std::vector<std::string>& args) {
   req.overwrite = o.overwrite;
   req.quiet = o.quiet;
   req.restart = o.restart;
+  req.branch = o.branch;
+  if (o.branch && o.restart.empty()) throw std::invalid_argument("--branch needs --restart");
   req.stop_flag = &stop_signal;
   const RunReport report = run_scenario(sc, req);
   if (report.stopped) {

@@ -96,7 +96,7 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
     ResumePoint at;
     std::string failure;
     try {
-      io::read_restart(req.restart, world.rank(), world.size(), sc, state, at);
+      io::read_restart(req.restart, world.rank(), world.size(), sc, state, at, req.branch);
     } catch (const std::exception& e) {
       failure = e.what();
     }

@@ -19,6 +19,7 @@ struct RunRequest {
   bool overwrite = false;
   bool quiet = false;       ///< no progress lines, summaries or measure line
   std::string restart;      ///< snapshot directory to continue from (empty: a fresh run)
+  bool branch = false;      ///< the snapshot may come from a scenario that differs after its stage
   const volatile std::sig_atomic_t* stop_flag = nullptr;  ///< a signal handler's flag, or null
 };
 

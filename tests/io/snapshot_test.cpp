@@ -290,6 +290,35 @@ TEST_F(SnapshotTest, RestartKeepsTheCycleServoState) {
   EXPECT_EQ(system.walls[1].displacement(), final_walls_[1]);
 }
 
+TEST_F(SnapshotTest, BranchContinuesUnderAScenarioThatAgreesUpToTheSnapshotsStage) {
+  run(200, 100);
+  const auto reference = final_;
+  RestoredState state;
+  ResumePoint at;
+  // Another output directory: a different scenario (hash), but nothing that has happened differs.
+  const spec::Scenario moved = load_scenario(tiny, {"stages.1.steps=200", "output.snapshot_every=100", "output.directory=elsewhere"});
+  EXPECT_THROW(read_restart(snapshot_step_dir(dir_, 100), 0, 1, moved, state, at), SnapshotError);
+  System system;
+  build_system(moved, system);
+  read_restart(snapshot_step_dir(dir_, 100), 0, 1, moved, state, at, true);
+  system.restore(state);
+  ScenarioRunner runner(moved, system);
+  ObserverFanOut fan;
+  runner.resume(fan, at);
+  const auto restarted = by_id(system.particles);
+  std::size_t differ = 0;
+  for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
+  EXPECT_EQ(differ, 0U);
+  // The squeeze the snapshot is in may not change.
+  const spec::Scenario longer = load_scenario(tiny, {"stages.1.steps=300", "output.snapshot_every=100"});
+  try {
+    read_restart(snapshot_step_dir(dir_, 100), 0, 1, longer, state, at, true);
+    ADD_FAILURE() << "a branch that changes the snapshot's own stage was accepted";
+  } catch (const SnapshotError& e) {
+    EXPECT_NE(std::string(e.what()).find("'stages[1]' ('squeeze')"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SnapshotTest, RestartOnAnotherRankCountTakesTheWholeModelAndRefusesOtherScenarios) {
   const spec::Scenario sc = run(50, 50);
   RestoredState state;
