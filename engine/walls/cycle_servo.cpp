@@ -3,33 +3,73 @@
 #include "engine/core/types.hpp"
 #include "engine/walls/wall.hpp"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ballast {
 namespace {
 
-using Basis = Eigen::Vector4d;
+constexpr std::size_t terms = CycleServoState::terms;
+using Basis = std::array<double, terms>;
 
-Basis basis(double s) { return Basis(1.0, s - 0.5, std::sin(2.0 * pi * s), std::cos(2.0 * pi * s)); }
+Basis basis(double s) {
+  Basis phi{1.0, s - 0.5};
+  for (std::size_t h = 1; h <= 3; ++h) {
+    phi[2 * h] = std::sin(2.0 * pi * static_cast<double>(h) * s);
+    phi[2 * h + 1] = std::cos(2.0 * pi * static_cast<double>(h) * s);
+  }
+  return phi;
+}
+
+/// Solves the normal equations by Gaussian elimination with partial pivoting; false if singular.
+bool solve(std::array<double, terms * terms> a, Basis b, Basis& x) {
+  for (std::size_t col = 0; col < terms; ++col) {
+    std::size_t pivot = col;
+    for (std::size_t r = col + 1; r < terms; ++r)
+      if (std::abs(a[r * terms + col]) > std::abs(a[pivot * terms + col])) pivot = r;
+    if (!(std::abs(a[pivot * terms + col]) > 1e-12 * std::abs(a[0]))) return false;
+    for (std::size_t c = 0; c < terms; ++c) std::swap(a[col * terms + c], a[pivot * terms + c]);
+    std::swap(b[col], b[pivot]);
+    for (std::size_t r = col + 1; r < terms; ++r) {
+      const double m = a[r * terms + col] / a[col * terms + col];
+      for (std::size_t c = col; c < terms; ++c) a[r * terms + c] -= m * a[col * terms + c];
+      b[r] -= m * b[col];
+    }
+  }
+  for (std::size_t r = terms; r-- > 0;) {
+    double v = b[r];
+    for (std::size_t c = r + 1; c < terms; ++c) v -= a[r * terms + c] * x[c];
+    x[r] = v / a[r * terms + r];
+  }
+  return true;
+}
+
+double value(const Basis& phi, const Basis& c) {
+  double v = 0.0;
+  for (std::size_t k = 0; k < terms; ++k) v += phi[k] * c[k];
+  return v;
+}
 
 /// Ends the cycle under way and sets the path of the next one.
 void close_cycle(const WallDrive& d, CycleServoState& st) {
-  const Eigen::Map<const Eigen::Matrix4d> normal(st.normal.data());
-  const Eigen::Map<const Basis> rhs(st.rhs.data());
-  const Eigen::LDLT<Eigen::Matrix4d> fit(normal);
-  // A cycle of fewer samples than unknowns (a restart at its very end) keeps its path.
-  const bool fitted = normal(0, 0) >= 8.0 && fit.info() == Eigen::Success;
+  // A cycle of fewer samples than a few per unknown (a restart at its very end) keeps its path.
+  Basis c{};
+  const bool fitted = st.normal[0] >= 4.0 * terms && solve(st.normal, st.rhs, c);
   const double mean_centre = 0.5 * (st.centre_start + st.centre_end);
   double next_end = st.centre_end + (st.centre_end - st.centre_start);
   if (fitted) {
-    const Basis c = fit.solve(rhs);
-    const double force_amplitude = std::hypot(c[2], c[3]);
-    const double k = force_amplitude > 0.0 ? force_amplitude / st.amplitude : st.stiffness;
+    c[1] = 0.0;  // the peaks of the cycle's waveform, without the drift across it
+    double high = -std::numeric_limits<double>::infinity(), low = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 256; ++k) {
+      const double f = value(basis((k + 0.5) / 256.0), c);
+      high = std::max(high, f);
+      low = std::min(low, f);
+    }
+    const double range = high - low;
+    const double k = range > 0.0 ? 0.5 * range / st.amplitude : st.stiffness;
     if (k > 0.0) {
-      const double met = mean_centre + (d.target_force - c[0]) / k;
+      const double met = mean_centre + (d.target_force - 0.5 * (high + low)) / k;
       const double settling = st.has_met ? met - st.met_previous : 0.0;
       st.met_previous = met;
       st.has_met = true;
@@ -37,7 +77,7 @@ void close_cycle(const WallDrive& d, CycleServoState& st) {
       next_end = met + 1.5 * settling;
     }
     // A wall that touched nothing this cycle keeps its amplitude and only closes in.
-    if (force_amplitude > 0.0) st.amplitude *= std::clamp(d.cyclic_amplitude / force_amplitude, 0.5, 2.0);
+    if (range > 0.0) st.amplitude *= std::clamp(2.0 * d.cyclic_amplitude / range, 2.0 / 3.0, 1.5);
   }
   st.centre_start = st.centre_end;
   st.centre_end = next_end;
@@ -65,8 +105,8 @@ CycleServoState CycleServoState::unpacked(const double* v) {
   s.met_previous = v[4];
   s.has_met = v[5] != 0.0;
   s.stiffness = v[6];
-  std::copy(v + 7, v + 23, s.normal.begin());
-  std::copy(v + 23, v + 27, s.rhs.begin());
+  std::copy(v + 7, v + 7 + s.normal.size(), s.normal.begin());
+  std::copy(v + 7 + s.normal.size(), v + packed_size, s.rhs.begin());
   return s;
 }
 
@@ -88,8 +128,10 @@ double cycle_servo_speed(const WallDrive& d, CycleServoState& st, double time, d
   while (st.cycle < cycle) close_cycle(d, st);
   const double s = phase - static_cast<double>(st.cycle);
   const Basis phi = basis(s);
-  Eigen::Map<Eigen::Matrix4d>(st.normal.data()) += phi * phi.transpose();
-  Eigen::Map<Basis>(st.rhs.data()) += force * phi;
+  for (std::size_t r = 0; r < terms; ++r) {
+    for (std::size_t k = 0; k < terms; ++k) st.normal[r * terms + k] += phi[r] * phi[k];
+    st.rhs[r] += force * phi[r];
+  }
   const double s_next = (time + dt - d.start_time) / period - static_cast<double>(st.cycle);
   const double target = st.centre_start + (st.centre_end - st.centre_start) * s_next +
                         st.amplitude * std::sin(2.0 * pi * s_next);

@@ -7,14 +7,16 @@
 //
 // Per cycle (period 1 / f, from the drive's start time) the wall's travel u along the drive
 // direction is u(s) = c0 + (c1 - c0) s + A sin(2 pi s), s in [0, 1). The resisting force of
-// the cycle is fitted by least squares with F(s) = a + b (s - 1/2) + p sin(2 pi s) + q cos(2 pi s),
-// which DEM noise and a drifting centre do not bias as peak readings would. Then:
-// - the resilient stiffness k = |(p, q)| / A;
-// - the amplitude is scaled by the target amplitude over |(p, q)| (by 0.5 to 2 per cycle; not at
-//   all after a cycle without force);
-// - the travel at which the mean force is met is u* = (c0 + c1) / 2 + (F_mean - a) / k, and the
-//   next centre ends at u* plus 1.5 times the change of u* since the last cycle (the packing
-//   settles on under the load; the prediction keeps the mean force where it would be met).
+// the cycle is fitted by least squares with F(s) = a + b (s - 1/2) + the first three harmonics
+// of s, which DEM force noise does not bias as raw peak readings would; its largest and smallest
+// values over the cycle (without the drift term) are the cycle's peaks F+ and F-. Then:
+// - the resilient stiffness k = (F+ - F-) / (2 A);
+// - the amplitude is scaled by the target range over F+ - F- (by 2/3 to 3/2 per cycle, so a
+//   packing that stiffens as it compacts is not overshot; not at all after a cycle without force);
+// - the travel at which the peaks are centred on the target mean is
+//   u* = (c0 + c1) / 2 + (F_mean - (F+ + F-) / 2) / k, and the next centre ends at u* plus 1.5
+//   times the change of u* since the last cycle (the packing settles on under the load; the
+//   prediction keeps the mean where it would be met).
 
 #include <array>
 #include <cstddef>
@@ -34,10 +36,11 @@ struct CycleServoState {
   double met_previous = 0.0;   ///< u* of the last closed cycle, m
   bool has_met = false;        ///< whether a cycle has closed
   double stiffness = 0.0;      ///< resilient stiffness of the last closed cycle, N/m
-  std::array<double, 16> normal{};  ///< sum of phi phi^T over this cycle's samples
-  std::array<double, 4> rhs{};      ///< sum of phi F
+  static constexpr std::size_t terms = 8;  ///< a, b and three harmonics
+  std::array<double, terms * terms> normal{};  ///< sum of phi phi^T over this cycle's samples
+  std::array<double, terms> rhs{};             ///< sum of phi F
 
-  static constexpr std::size_t packed_size = 7 + 16 + 4;
+  static constexpr std::size_t packed_size = 7 + terms * terms + terms;
   [[nodiscard]] std::vector<double> packed() const;
   static CycleServoState unpacked(const double* values);
 };

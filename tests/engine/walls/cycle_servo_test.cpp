@@ -1,6 +1,6 @@
 // The cycle servo against plants whose answer is known: a linear spring F = k (u - p), with its
-// rest point p fixed or settling away at a constant rate, and a sphere under a plane wall in a
-// System. After a few cycles the force must cycle between the target's peaks; a restart from the
+// rest point p fixed or settling away at a constant rate, a spring that stiffens as it is
+// pressed, and a sphere under a plane wall in a System. After a few cycles the force must cycle between the target's peaks; a restart from the
 // packed state must continue bit for bit.
 
 #include "engine/system/system.hpp"
@@ -62,12 +62,13 @@ TEST(CycleServo, ReachesThePeaksOfTheTargetOnASpring) {
   const WallDrive d = drive(50.0, 40.0, 1e-5);
   CycleServoState st;
   double u = 0.0, t = 0.0;
-  const Extremes e = run(d, Spring{}, 6, st, u, t);
+  // At most x1.5 per cycle: 4 cycles to grow, then the fitted peaks are exact.
+  const Extremes e = run(d, Spring{}, 8, st, u, t);
   EXPECT_NEAR(e.max, 90.0, 0.5);
   EXPECT_NEAR(e.min, 10.0, 0.5);
   EXPECT_NEAR(st.stiffness, 1e6, 1e3);
   EXPECT_NEAR(st.amplitude, 4e-5, 4e-8);
-  EXPECT_EQ(st.cycle, 5);
+  EXPECT_EQ(st.cycle, 7);
 }
 
 TEST(CycleServo, FollowsAPackingThatSettlesUnderTheLoad) {
@@ -80,6 +81,28 @@ TEST(CycleServo, FollowsAPackingThatSettlesUnderTheLoad) {
   EXPECT_NEAR(e.min, 10.0, 0.5);
   // Without the settling prediction the mean would trail by k x 10 um = 10 N.
   EXPECT_NEAR(0.5 * (e.max + e.min), 50.0, 0.5);
+}
+
+TEST(CycleServo, MeetsThePeaksOfAStiffeningResponseNotJustItsFirstHarmonic) {
+  // F = k x + k x^2 / x0 puts harmonics into the force; the peaks must still be 90 and 10 N.
+  struct Stiffening {
+    double force(double u) const { return u > 0.0 ? 1e6 * u + 1e6 * u * u / 2e-5 : 0.0; }
+  } plant;
+  const WallDrive d = drive(50.0, 40.0, 2e-5);
+  CycleServoState st;
+  double u = 0.0, t = 0.0;
+  Extremes last;
+  for (int n = 0; n < 20 * steps_per_cycle; ++n) {
+    const double f = plant.force(u);
+    if (n >= 19 * steps_per_cycle) {
+      last.max = std::max(last.max, f);
+      last.min = std::min(last.min, f);
+    }
+    u += dt * cycle_servo_speed(d, st, t, dt, u, f);
+    t = static_cast<double>(n + 1) * dt;
+  }
+  EXPECT_NEAR(last.max, 90.0, 0.5);
+  EXPECT_NEAR(last.min, 10.0, 0.5);
 }
 
 TEST(CycleServo, ARestartFromThePackedStateContinuesBitForBit) {
@@ -126,7 +149,7 @@ TEST(CycleServo, DrivesAWallOntoASphereInASystem) {
   sys.settings.dt = dt;
   sys.settings.skin = 1e-3;
   sys.initialize();
-  sys.run(5 * steps_per_cycle);
+  sys.run(7 * steps_per_cycle);
   Extremes e;
   for (int n = 0; n < steps_per_cycle; ++n) {
     sys.run(1);
@@ -136,7 +159,7 @@ TEST(CycleServo, DrivesAWallOntoASphereInASystem) {
   }
   EXPECT_NEAR(e.max, 90.0, 0.5);
   EXPECT_NEAR(e.min, 10.0, 0.5);
-  EXPECT_EQ(sys.walls.front().cycle_servo().cycle, 5);
+  EXPECT_EQ(sys.walls.front().cycle_servo().cycle, 7);
 }
 
 }  // namespace
