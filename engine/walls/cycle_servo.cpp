@@ -51,6 +51,14 @@ double value(const Basis& phi, const Basis& c) {
   return v;
 }
 
+/// The weight of a correction whose error this cycle is `error` (see cycle_servo.hpp).
+double weight_for(double error, double& last_error, double& weight) {
+  if (last_error != 0.0 && error * last_error < 0.0) weight = std::max(0.5 * weight, 0.125);
+  else if (last_error != 0.0) weight = std::min(1.5 * weight, 1.0);
+  last_error = error;
+  return weight;
+}
+
 /// Ends the cycle under way and sets the path of the next one.
 void close_cycle(const WallDrive& d, CycleServoState& st) {
   // A cycle of fewer samples than a few per unknown (a restart at its very end) keeps its path.
@@ -74,10 +82,15 @@ void close_cycle(const WallDrive& d, CycleServoState& st) {
       st.met_previous = met;
       st.has_met = true;
       st.stiffness = k;
-      next_end = met + 1.5 * settling;
+      const double w = weight_for(d.target_force - 0.5 * (high + low), st.centre_error, st.centre_weight);
+      // The weight damps the surprise, not the drift the last cycle already had.
+      next_end += w * (met + 1.5 * settling - next_end);
     }
     // A wall that touched nothing this cycle keeps its amplitude and only closes in.
-    if (range > 0.0) st.amplitude *= std::clamp(2.0 * d.cyclic_amplitude / range, 2.0 / 3.0, 1.5);
+    if (range > 0.0) {
+      const double step = std::clamp(std::log(2.0 * d.cyclic_amplitude / range), std::log(2.0 / 3.0), std::log(1.5));
+      st.amplitude *= std::exp(weight_for(step, st.amplitude_error, st.amplitude_weight) * step);
+    }
   }
   st.centre_start = st.centre_end;
   st.centre_end = next_end;
@@ -90,7 +103,8 @@ void close_cycle(const WallDrive& d, CycleServoState& st) {
 
 std::vector<double> CycleServoState::packed() const {
   std::vector<double> v = {static_cast<double>(cycle), amplitude, centre_start, centre_end, met_previous,
-                           has_met ? 1.0 : 0.0, stiffness};
+                           has_met ? 1.0 : 0.0, stiffness, amplitude_weight, centre_weight, amplitude_error,
+                           centre_error};
   v.insert(v.end(), normal.begin(), normal.end());
   v.insert(v.end(), rhs.begin(), rhs.end());
   return v;
@@ -105,8 +119,12 @@ CycleServoState CycleServoState::unpacked(const double* v) {
   s.met_previous = v[4];
   s.has_met = v[5] != 0.0;
   s.stiffness = v[6];
-  std::copy(v + 7, v + 7 + s.normal.size(), s.normal.begin());
-  std::copy(v + 7 + s.normal.size(), v + packed_size, s.rhs.begin());
+  s.amplitude_weight = v[7];
+  s.centre_weight = v[8];
+  s.amplitude_error = v[9];
+  s.centre_error = v[10];
+  std::copy(v + scalars, v + scalars + s.normal.size(), s.normal.begin());
+  std::copy(v + scalars + s.normal.size(), v + packed_size, s.rhs.begin());
   return s;
 }
 

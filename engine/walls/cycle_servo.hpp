@@ -17,6 +17,11 @@
 //   u* = (c0 + c1) / 2 + (F_mean - (F+ + F-) / 2) / k, and the next centre ends at u* plus 1.5
 //   times the change of u* since the last cycle (the packing settles on under the load; the
 //   prediction keeps the mean where it would be met).
+// Each of the two corrections (for the centre: the departure from continuing the last cycle's
+// drift) is taken with a weight that halves (down to 1/8) when its error
+// changes sign from one cycle to the next, the mark of an overshoot, and grows by half again (up
+// to 1) while the sign holds: a packing whose stiffness changes with the load is not driven into
+// a cycle-to-cycle oscillation.
 
 #include <array>
 #include <cstddef>
@@ -36,11 +41,14 @@ struct CycleServoState {
   double met_previous = 0.0;   ///< u* of the last closed cycle, m
   bool has_met = false;        ///< whether a cycle has closed
   double stiffness = 0.0;      ///< resilient stiffness of the last closed cycle, N/m
+  double amplitude_weight = 1.0, centre_weight = 1.0;  ///< step weights of the two corrections
+  double amplitude_error = 0.0, centre_error = 0.0;    ///< their errors in the last closed cycle
   static constexpr std::size_t terms = 8;  ///< a, b and three harmonics
   std::array<double, terms * terms> normal{};  ///< sum of phi phi^T over this cycle's samples
   std::array<double, terms> rhs{};             ///< sum of phi F
 
-  static constexpr std::size_t packed_size = 7 + terms * terms + terms;
+  static constexpr std::size_t scalars = 11;
+  static constexpr std::size_t packed_size = scalars + terms * terms + terms;
   [[nodiscard]] std::vector<double> packed() const;
   static CycleServoState unpacked(const double* values);
 };

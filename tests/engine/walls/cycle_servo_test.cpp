@@ -76,7 +76,7 @@ TEST(CycleServo, FollowsAPackingThatSettlesUnderTheLoad) {
   const Spring settling{1e6, 1e-5 * frequency};
   CycleServoState st;
   double u = 0.0, t = 0.0;
-  const Extremes e = run(drive(50.0, 40.0, 4e-5), settling, 8, st, u, t);
+  const Extremes e = run(drive(50.0, 40.0, 4e-5), settling, 12, st, u, t);
   EXPECT_NEAR(e.max, 90.0, 0.5);
   EXPECT_NEAR(e.min, 10.0, 0.5);
   // Without the settling prediction the mean would trail by k x 10 um = 10 N.
