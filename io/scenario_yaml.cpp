@@ -614,6 +614,17 @@ spec::WallGeometry read_geometry(const MapReader& m, std::size_t kind) {
   }
 }
 
+// The axis and the force or stress target of a servo (for a cycle servo, the cycle's mean).
+void read_servo_target(const MapReader& m, double wall_area, spec::WallMotion& w) {
+  w.direction = m.direction("direction");
+  if (m.has("target_force") == m.has("target_stress"))
+    m.fail(m.has("target_stress") ? "target_stress" : "", "give exactly one of target_force or target_stress");
+  w.target_force = m.opt_number("target_force", Range::non_negative, "N");
+  w.target_stress = m.opt_number("target_stress", Range::non_negative, "Pa");
+  w.area = m.number_or("area", Range::non_negative, "m^2", wall_area);
+  if (w.target_stress && !(w.area > 0.0)) m.fail("area", "a stress target needs a positive area (here or on the wall)");
+}
+
 // `wall_area` is the default servo area (the wall's own area, 0 if it has none).
 spec::WallMotion read_motion(const MapReader& m, double wall_area) {
   using Kind = spec::WallMotion::Kind;
@@ -639,15 +650,7 @@ spec::WallMotion read_motion(const MapReader& m, double wall_area) {
       m.allow({"type", "direction", "target_force", "target_stress", "area", "gain", "max_speed",
                "cyclic_amplitude", "cyclic_frequency"},
               what);
-      w.direction = m.direction("direction");
-      if (m.has("target_force") == m.has("target_stress"))
-        m.fail(m.has("target_stress") ? "target_stress" : "",
-               "give exactly one of target_force or target_stress");
-      w.target_force = m.opt_number("target_force", Range::non_negative, "N");
-      w.target_stress = m.opt_number("target_stress", Range::non_negative, "Pa");
-      w.area = m.number_or("area", Range::non_negative, "m^2", wall_area);
-      if (w.target_stress && !(w.area > 0.0))
-        m.fail("area", "a stress target needs a positive area (here or on the wall)");
+      read_servo_target(m, wall_area, w);
       w.gain = m.number_or("gain", Range::non_negative, "m/(N s)", 0.0);
       w.max_speed = m.number_or("max_speed", Range::non_negative, "m/s", 0.0);
       w.cyclic_amplitude = m.number_or("cyclic_amplitude", Range::non_negative,
@@ -660,15 +663,7 @@ spec::WallMotion read_motion(const MapReader& m, double wall_area) {
       m.allow({"type", "direction", "target_force", "target_stress", "area", "max_speed", "cyclic_amplitude",
                "cyclic_frequency", "travel_amplitude"},
               what);
-      w.direction = m.direction("direction");
-      if (m.has("target_force") == m.has("target_stress"))
-        m.fail(m.has("target_stress") ? "target_stress" : "",
-               "give exactly one of target_force or target_stress (the mean of the cycle)");
-      w.target_force = m.opt_number("target_force", Range::non_negative, "N");
-      w.target_stress = m.opt_number("target_stress", Range::non_negative, "Pa");
-      w.area = m.number_or("area", Range::non_negative, "m^2", wall_area);
-      if (w.target_stress && !(w.area > 0.0))
-        m.fail("area", "a stress target needs a positive area (here or on the wall)");
+      read_servo_target(m, wall_area, w);
       w.max_speed = m.number_or("max_speed", Range::non_negative, "m/s", 0.0);
       w.cyclic_amplitude = m.number("cyclic_amplitude", Range::positive, w.target_force ? "N" : "Pa");
       w.cyclic_frequency = m.number("cyclic_frequency", Range::positive, "Hz");

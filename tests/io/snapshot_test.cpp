@@ -68,6 +68,24 @@ class SnapshotTest : public ::testing::Test {
     return out;
   }
 
+  /// Continues `system` (restored from a snapshot at `at`) to the end of `sc`, writing snapshots
+  /// as the original run did, and counts the spheres whose position or velocity differ in any
+  /// bit from `reference`.
+  std::size_t differences_after_resume(const spec::Scenario& sc, System& system, const ResumePoint& at,
+                                       const std::map<ParticleId, std::array<double, 9>>& reference) {
+    ScenarioRunner runner(sc, system);
+    SnapshotWriter writer(sc, dir_ / "restart", true, true);
+    ObserverFanOut fan;
+    fan.add(writer);
+    runner.resume(fan, at);
+    EXPECT_EQ(system.step, final_step_);
+    const auto restarted = by_id(system.particles);
+    EXPECT_EQ(restarted.size(), reference.size());
+    std::size_t differ = 0;
+    for (const auto& [id, values] : reference) differ += restarted.count(id) == 0 || restarted.at(id) != values ? 1 : 0;
+    return differ;
+  }
+
   fs::path dir_;
   std::int64_t spheres_ = 0, bonds_ = 0;
   std::map<ParticleId, std::array<double, 9>> final_;
@@ -202,17 +220,7 @@ TEST_F(SnapshotTest, RestartContinuesBitIdentically) {
   EXPECT_EQ(state.step, 100);
   EXPECT_EQ(at.progress.index, 1U);
   system.restore(state);
-  ScenarioRunner runner(sc, system);
-  SnapshotWriter writer(sc, dir_ / "restart", false, true);
-  ObserverFanOut fan;
-  fan.add(writer);
-  runner.resume(fan, at);
-  EXPECT_EQ(system.step, final_step_);
-  const auto restarted = by_id(system.particles);
-  ASSERT_EQ(restarted.size(), reference.size());
-  std::size_t differ = 0;
-  for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
-  EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
+  EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U) << "spheres whose position or velocity differ in any bit";
   EXPECT_GT(system.bonds.broken_total(), 0U);
 }
 
@@ -240,17 +248,7 @@ TEST_F(SnapshotTest, RestartKeepsTheNonlinearBondState) {
       EXPECT_GT(plastic, 0.0);
     }
     system.restore(state);
-    ScenarioRunner runner(sc, system);
-    SnapshotWriter writer(sc, dir_ / "restart", true, true);
-    ObserverFanOut fan;
-    fan.add(writer);
-    runner.resume(fan, at);
-    EXPECT_EQ(system.step, final_step_);
-    const auto restarted = by_id(system.particles);
-    ASSERT_EQ(restarted.size(), reference.size());
-    std::size_t differ = 0;
-    for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
-    EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
+    EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U) << "spheres whose position or velocity differ in any bit";
   }
 }
 
@@ -276,17 +274,7 @@ TEST_F(SnapshotTest, RestartKeepsTheCycleServoState) {
   EXPECT_GT(state.walls[1].cycle_servo.normal[0], 0.0);  // samples of the cycle under way
   EXPECT_GT(state.walls[1].force.z(), 1.0) << "the platen must press the block for the comparison to mean anything";
   system.restore(state);
-  ScenarioRunner runner(sc, system);
-  SnapshotWriter writer(sc, dir_ / "restart", true, true);
-  ObserverFanOut fan;
-  fan.add(writer);
-  runner.resume(fan, at);
-  EXPECT_EQ(system.step, final_step_);
-  const auto restarted = by_id(system.particles);
-  ASSERT_EQ(restarted.size(), reference.size());
-  std::size_t differ = 0;
-  for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
-  EXPECT_EQ(differ, 0U) << "spheres whose position or velocity differ in any bit";
+  EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U) << "spheres whose position or velocity differ in any bit";
   EXPECT_EQ(system.walls[1].displacement(), final_walls_[1]);
 }
 
@@ -302,13 +290,7 @@ TEST_F(SnapshotTest, BranchContinuesUnderAScenarioThatAgreesUpToTheSnapshotsStag
   build_system(moved, system);
   read_restart(snapshot_step_dir(dir_, 100), 0, 1, moved, state, at, true);
   system.restore(state);
-  ScenarioRunner runner(moved, system);
-  ObserverFanOut fan;
-  runner.resume(fan, at);
-  const auto restarted = by_id(system.particles);
-  std::size_t differ = 0;
-  for (const auto& [id, values] : reference) differ += restarted.at(id) != values ? 1 : 0;
-  EXPECT_EQ(differ, 0U);
+  EXPECT_EQ(differences_after_resume(moved, system, at, reference), 0U);
   // The squeeze the snapshot is in may not change.
   const spec::Scenario longer = load_scenario(tiny, {"stages.1.steps=300", "output.snapshot_every=100"});
   try {
