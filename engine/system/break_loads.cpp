@@ -10,8 +10,8 @@
 
 namespace ballast {
 
-bool System::breaks_anywhere(double counted_by_walls) const {
-  if (counted_by_walls >= 0.0) return counted_by_walls > 0.0;
+bool System::breaks_anywhere() const {
+  if (breaks_counted_by_walls_ >= 0.0) return breaks_counted_by_walls_ > 0.0;
   const bool local = bonds.breaks.size() > breaks_before_;
   // Without walls no reduction runs per step; one is paid only where bonds can break at all
   // (the law table is the same on every rank, so every rank takes the same branch).

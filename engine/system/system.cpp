@@ -339,7 +339,7 @@ void System::compute_forces(double dt) {
   compute_bonds(dt);
   t0 = timers.lap(Phase::bonds, t0);
   compute_wall_contacts(dt);
-  if (breaks_anywhere(breaks_counted_by_walls_)) [[unlikely]] record_break_loads();
+  if (breaks_anywhere()) [[unlikely]] record_break_loads();
   t0 = timers.lap(Phase::walls, t0);
   halo_->reverse_forces(p);
   timers.lap(Phase::halo, t0);

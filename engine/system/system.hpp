@@ -266,9 +266,9 @@ class System {
   /// non-linear normal force), J.
   [[nodiscard]] double bond_energy(std::size_t k) const;
   void compute_wall_contacts(double dt);
-  /// True on every rank if some rank logged a break since `breaks_before_`; `counted_by_walls`
-  /// is the global count the wall reduction carried (-1 when there are no walls).
-  [[nodiscard]] bool breaks_anywhere(double counted_by_walls) const;
+  /// True on every rank if some rank logged a break since `breaks_before_` (read from the wall
+  /// reduction's count where there are walls).
+  [[nodiscard]] bool breaks_anywhere() const;
   /// Sets BreakEvent::body_load of the breaks logged since `breaks_before_` (break_loads.cpp).
   /// Collective; runs only on steps with a break.
   void record_break_loads();
