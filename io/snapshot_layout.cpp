@@ -268,14 +268,29 @@ WallTable read_walls(const h5::File& f) {
   t.placement = f.read<double>("/walls/placement", 9, n);
   t.drive = f.read<double>("/walls/drive", drive_columns.size(), n);
   // Snapshots from before the cycle servo: no wall had one.
-  if (f.exists("/walls/cycle_servo")) {
+  const bool current = f.exists("/walls/cycle_servo") && f.shape("/walls/cycle_servo").size() == 2 &&
+                       f.shape("/walls/cycle_servo")[1] != cycle_servo_columns_before_hold;
+  if (current) {
     t.cycle_servo = f.read<double>("/walls/cycle_servo", cycle_servo_columns, n);
-  } else {
-    const std::vector<double> fresh = CycleServoState{}.packed();
+    return t;
+  }
+  std::vector<double> travel_amplitude(static_cast<std::size_t>(n), 0.0);
+  if (f.exists("/walls/cycle_servo")) {
+    const auto old = f.read<double>("/walls/cycle_servo", cycle_servo_columns_before_hold, n);
     for (std::int64_t k = 0; k < n; ++k) {
-      t.cycle_servo.push_back(0.0);
-      t.cycle_servo.insert(t.cycle_servo.end(), fresh.begin(), fresh.end());
+      const double* row = &old[static_cast<std::size_t>(k) * cycle_servo_columns_before_hold];
+      if (row[1] >= 0.0)
+        throw f.error("/walls/cycle_servo: wall '" + t.name[static_cast<std::size_t>(k)] +
+                      "' was inside cycle " + std::to_string(static_cast<std::int64_t>(row[1])) +
+                      " of a cycle servo of the older format (84 columns, before its hold and travel fit); "
+                      "expected a snapshot taken before the cycle servo started");
+      travel_amplitude[static_cast<std::size_t>(k)] = row[0];
     }
+  }
+  const std::vector<double> fresh = CycleServoState{}.packed();
+  for (std::int64_t k = 0; k < n; ++k) {
+    t.cycle_servo.push_back(travel_amplitude[static_cast<std::size_t>(k)]);
+    t.cycle_servo.insert(t.cycle_servo.end(), fresh.begin(), fresh.end());
   }
   return t;
 }

@@ -33,6 +33,9 @@ inline const std::vector<std::string> drive_columns = {
 inline const std::vector<std::string> drive_kinds = {"fixed", "velocity", "sinusoid", "servo", "cycle_servo"};
 /// Columns of /walls/cycle_servo: the drive's travel_amplitude, then CycleServoState::packed().
 inline constexpr std::size_t cycle_servo_columns = 1 + CycleServoState::packed_size;
+/// Its width before the servo's hold and travel fit (2026-12-13): still read while no cycle was
+/// under way in it, so that monotonic runs of that day can be continued and branched.
+inline constexpr std::size_t cycle_servo_columns_before_hold = 84;
 
 /// Contact histories as flat arrays (keys and three shear components each).
 struct HistoryTable {

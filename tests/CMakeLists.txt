@@ -30,7 +30,8 @@ function(ballast_test_suite module)
 endfunction()
 
 ballast_test_suite(engine engine)
-ballast_test_suite(io io engine)
+# The io tests read and write snapshot layouts through the HDF5 wrapper (io/hdf5_file.hpp).
+ballast_test_suite(io io engine HDF5::HDF5 MPI::MPI_CXX)
 
 # cmake --install gives a package another project can find_package(ballast) and link.
 add_test(NAME install.find_package

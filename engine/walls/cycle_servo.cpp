@@ -59,44 +59,66 @@ double weight_for(double error, double& last_error, double& weight) {
   return weight;
 }
 
+struct Peaks {
+  double high = -std::numeric_limits<double>::infinity();
+  double low = std::numeric_limits<double>::infinity();
+  [[nodiscard]] double range() const { return high - low; }
+};
+
+/// Largest and smallest values over the cycle of a fitted waveform without its drift term.
+Peaks peaks_of(Basis c) {
+  c[1] = 0.0;
+  Peaks p;
+  for (int k = 0; k < 256; ++k) {
+    const double v = value(basis((k + 0.5) / 256.0), c);
+    p.high = std::max(p.high, v);
+    p.low = std::min(p.low, v);
+  }
+  return p;
+}
+
 /// Ends the cycle under way and sets the path of the next one.
 void close_cycle(const WallDrive& d, CycleServoState& st) {
   // A cycle of fewer samples than a few per unknown (a restart at its very end) keeps its path.
-  Basis c{};
-  const bool fitted = st.normal[0] >= 4.0 * terms && solve(st.normal, st.rhs, c);
-  const double mean_centre = 0.5 * (st.centre_start + st.centre_end);
-  double next_end = st.centre_end + (st.centre_end - st.centre_start);
+  Basis force{}, travel{};
+  const bool fitted = st.normal[0] >= 4.0 * terms && solve(st.normal, st.rhs, force) &&
+                      solve(st.normal, st.rhs_travel, travel);
+  // The next path starts where this one left the wall, its skipped motion included.
+  const double start = st.centre_end + st.hold;
+  double next_end = start + (st.centre_end - st.centre_start);
   if (fitted) {
-    c[1] = 0.0;  // the peaks of the cycle's waveform, without the drift across it
-    double high = -std::numeric_limits<double>::infinity(), low = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 256; ++k) {
-      const double f = value(basis((k + 0.5) / 256.0), c);
-      high = std::max(high, f);
-      low = std::min(low, f);
-    }
-    const double range = high - low;
-    const double k = range > 0.0 ? 0.5 * range / st.amplitude : st.stiffness;
+    const Peaks f = peaks_of(force), u = peaks_of(travel);
+    const double k = f.range() > 0.0 && u.range() > 0.0 ? f.range() / u.range() : st.stiffness;
     if (k > 0.0) {
-      const double met = mean_centre + (d.target_force - 0.5 * (high + low)) / k;
+      // travel[0] is the mean travel over the cycle: the drift term and harmonics average out.
+      const double met = travel[0] + (d.target_force - 0.5 * (f.high + f.low)) / k;
       const double settling = st.has_met ? met - st.met_previous : 0.0;
       st.met_previous = met;
       st.has_met = true;
       st.stiffness = k;
-      const double w = weight_for(d.target_force - 0.5 * (high + low), st.centre_error, st.centre_weight);
+      const double w = weight_for(d.target_force - 0.5 * (f.high + f.low), st.centre_error, st.centre_weight);
       // The weight damps the surprise, not the drift the last cycle already had.
       next_end += w * (met + 1.5 * settling - next_end);
     }
     // A wall that touched nothing this cycle keeps its amplitude and only closes in.
-    if (range > 0.0) {
-      const double step = std::clamp(std::log(2.0 * d.cyclic_amplitude / range), std::log(2.0 / 3.0), std::log(1.5));
-      st.amplitude *= std::exp(weight_for(step, st.amplitude_error, st.amplitude_weight) * step);
+    if (f.range() > 0.0) {
+      const double made = u.range() > 0.0 ? 0.5 * u.range() : st.amplitude;
+      const double step = std::clamp(std::log(2.0 * d.cyclic_amplitude / f.range()), std::log(2.0 / 3.0), std::log(1.5));
+      st.amplitude = made * std::exp(weight_for(step, st.amplitude_error, st.amplitude_weight) * step);
     }
   }
-  st.centre_start = st.centre_end;
+  st.centre_start = start;
   st.centre_end = next_end;
+  st.hold = 0.0;
   st.normal.fill(0.0);
   st.rhs.fill(0.0);
+  st.rhs_travel.fill(0.0);
   ++st.cycle;
+}
+
+/// The path's travel at phase s of the cycle under way, without the hold offset.
+double path_at(const CycleServoState& st, double s) {
+  return st.centre_start + (st.centre_end - st.centre_start) * s + st.amplitude * std::sin(2.0 * pi * s);
 }
 
 }  // namespace
@@ -104,9 +126,10 @@ void close_cycle(const WallDrive& d, CycleServoState& st) {
 std::vector<double> CycleServoState::packed() const {
   std::vector<double> v = {static_cast<double>(cycle), amplitude, centre_start, centre_end, met_previous,
                            has_met ? 1.0 : 0.0, stiffness, amplitude_weight, centre_weight, amplitude_error,
-                           centre_error};
+                           centre_error, hold};
   v.insert(v.end(), normal.begin(), normal.end());
   v.insert(v.end(), rhs.begin(), rhs.end());
+  v.insert(v.end(), rhs_travel.begin(), rhs_travel.end());
   return v;
 }
 
@@ -123,8 +146,12 @@ CycleServoState CycleServoState::unpacked(const double* v) {
   s.centre_weight = v[8];
   s.amplitude_error = v[9];
   s.centre_error = v[10];
-  std::copy(v + scalars, v + scalars + s.normal.size(), s.normal.begin());
-  std::copy(v + scalars + s.normal.size(), v + packed_size, s.rhs.begin());
+  s.hold = v[11];
+  const double* fit = v + scalars;
+  std::copy(fit, fit + s.normal.size(), s.normal.begin());
+  fit += s.normal.size();
+  std::copy(fit, fit + terms, s.rhs.begin());
+  std::copy(fit + terms, fit + 2 * terms, s.rhs_travel.begin());
   return s;
 }
 
@@ -149,11 +176,14 @@ double cycle_servo_speed(const WallDrive& d, CycleServoState& st, double time, d
   for (std::size_t r = 0; r < terms; ++r) {
     for (std::size_t k = 0; k < terms; ++k) st.normal[r * terms + k] += phi[r] * phi[k];
     st.rhs[r] += force * phi[r];
+    st.rhs_travel[r] += travel * phi[r];
   }
   const double s_next = (time + dt - d.start_time) / period - static_cast<double>(st.cycle);
-  const double target = st.centre_start + (st.centre_end - st.centre_start) * s_next +
-                        st.amplitude * std::sin(2.0 * pi * s_next);
-  double speed = (target - travel) / dt;
+  const double ahead = path_at(st, s_next) - path_at(st, s);
+  // The hold (cycle_servo.hpp): no further in past the upper peak, no further out below the lower.
+  const bool above = force > d.target_force + d.cyclic_amplitude, below = force < d.target_force - d.cyclic_amplitude;
+  if ((above && ahead > 0.0) || (below && ahead < 0.0)) st.hold -= ahead;
+  double speed = (path_at(st, s_next) + st.hold - travel) / dt;
   if (d.max_speed > 0.0) speed = std::clamp(speed, -d.max_speed, d.max_speed);
   return speed;
 }

@@ -5,16 +5,17 @@
 // that reacts to the force step by step (PFC's) lags a packing whose response travels at wave
 // speed; this one only needs the packing to respond the same way from one cycle to the next.
 //
-// Per cycle (period 1 / f, from the drive's start time) the wall's travel u along the drive
-// direction is u(s) = c0 + (c1 - c0) s + A sin(2 pi s), s in [0, 1). The resisting force of
-// the cycle is fitted by least squares with F(s) = a + b (s - 1/2) + the first three harmonics
-// of s, which DEM force noise does not bias as raw peak readings would; its largest and smallest
-// values over the cycle (without the drift term) are the cycle's peaks F+ and F-. Then:
-// - the resilient stiffness k = (F+ - F-) / (2 A);
-// - the amplitude is scaled by the target range over F+ - F- (by 2/3 to 3/2 per cycle, so a
-//   packing that stiffens as it compacts is not overshot; not at all after a cycle without force);
+// Per cycle (period 1 / f, from the drive's start time) the wall follows the path
+// u(s) = c0 + (c1 - c0) s + A sin(2 pi s), s in [0, 1), plus a hold offset (below). The resisting
+// force and the travel actually made are fitted by least squares with a + b (s - 1/2) + the
+// first three harmonics of s, which DEM force noise does not bias as raw peak readings would;
+// the largest and smallest values of each waveform (without the drift term) are its peaks. Then:
+// - the resilient stiffness k = (F+ - F-) / (u+ - u-), from the travel made, not the path;
+// - the next amplitude is half the travel made, scaled by the target range over F+ - F- (by 2/3
+//   to 3/2 per cycle, so a packing that stiffens as it compacts is not overshot; not at all after
+//   a cycle without force);
 // - the travel at which the peaks are centred on the target mean is
-//   u* = (c0 + c1) / 2 + (F_mean - (F+ + F-) / 2) / k, and the next centre ends at u* plus 1.5
+//   u* = mean travel + (F_mean - (F+ + F-) / 2) / k, and the next centre ends at u* plus 1.5
 //   times the change of u* since the last cycle (the packing settles on under the load; the
 //   prediction keeps the mean where it would be met).
 // Each of the two corrections (for the centre: the departure from continuing the last cycle's
@@ -22,6 +23,15 @@
 // changes sign from one cycle to the next, the mark of an overshoot, and grows by half again (up
 // to 1) while the sign holds: a packing whose stiffness changes with the load is not driven into
 // a cycle-to-cycle oscillation.
+//
+// Within the cycle the force never passes the target's peaks while the wall causes it to: while
+// the force is above the upper peak the wall does not follow the path further in, and while it
+// is below the lower peak it does not follow it out; the path's motion it skipped accumulates in
+// the hold offset, which the next cycle's path starts from. A loose pile compacts fastest in the
+// first cycles, and its stiffness can grow several-fold from one cycle to the next, faster than
+// any correction made once per cycle can follow; the hold keeps those cycles inside the target
+// as a load-controlled actuator would. Once the path has been learnt the peaks are met on it and
+// the hold only trims noise.
 
 #include <array>
 #include <cstddef>
@@ -38,6 +48,7 @@ struct CycleServoState {
   double amplitude = 0.0;      ///< travel amplitude A of this cycle, m
   double centre_start = 0.0;   ///< centre travel c0 at this cycle's start, m
   double centre_end = 0.0;     ///< centre travel c1 at its end, m
+  double hold = 0.0;           ///< path motion skipped at the peaks this cycle, m
   double met_previous = 0.0;   ///< u* of the last closed cycle, m
   bool has_met = false;        ///< whether a cycle has closed
   double stiffness = 0.0;      ///< resilient stiffness of the last closed cycle, N/m
@@ -46,9 +57,10 @@ struct CycleServoState {
   static constexpr std::size_t terms = 8;  ///< a, b and three harmonics
   std::array<double, terms * terms> normal{};  ///< sum of phi phi^T over this cycle's samples
   std::array<double, terms> rhs{};             ///< sum of phi F
+  std::array<double, terms> rhs_travel{};      ///< sum of phi u
 
-  static constexpr std::size_t scalars = 11;
-  static constexpr std::size_t packed_size = scalars + terms * terms + terms;
+  static constexpr std::size_t scalars = 12;
+  static constexpr std::size_t packed_size = scalars + terms * terms + 2 * terms;
   [[nodiscard]] std::vector<double> packed() const;
   static CycleServoState unpacked(const double* values);
 };

@@ -1,7 +1,9 @@
 // The cycle servo against plants whose answer is known: a linear spring F = k (u - p), with its
 // rest point p fixed or settling away at a constant rate, a spring that stiffens as it is
-// pressed, and a sphere under a plane wall in a System. After a few cycles the force must cycle between the target's peaks; a restart from the
-// packed state must continue bit for bit.
+// pressed, one with a dashpot (its force leads the travel), one that stiffens ten-fold within
+// five cycles, and a sphere under a plane wall in a System. After a few cycles the force must
+// cycle between the target's peaks, and never pass them on the way; a restart from the packed
+// state must continue bit for bit.
 
 #include "engine/system/system.hpp"
 #include "engine/walls/cycle_servo.hpp"
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace ballast {
 namespace {
@@ -103,6 +106,59 @@ TEST(CycleServo, MeetsThePeaksOfAStiffeningResponseNotJustItsFirstHarmonic) {
   }
   EXPECT_NEAR(last.max, 90.0, 0.5);
   EXPECT_NEAR(last.min, 10.0, 0.5);
+}
+
+/// Runs `cycles` cycles on a plant F(u, du/dt, t); returns the extremes of every cycle.
+template <class Plant>
+std::vector<Extremes> run_plant(const WallDrive& d, const Plant& plant, int cycles, CycleServoState& st) {
+  std::vector<Extremes> per_cycle(static_cast<std::size_t>(cycles));
+  double u = 0.0, speed = 0.0;
+  for (int n = 0; n < cycles * steps_per_cycle; ++n) {
+    const double t = static_cast<double>(n) * dt;
+    const double f = plant(u, speed, t);
+    Extremes& e = per_cycle[static_cast<std::size_t>(n / steps_per_cycle)];
+    e.max = std::max(e.max, f);
+    e.min = std::min(e.min, f);
+    speed = cycle_servo_speed(d, st, t, dt, u, f);
+    u += dt * speed;
+  }
+  return per_cycle;
+}
+
+TEST(CycleServo, MeetsThePeaksOfAForceThatLeadsTheTravel) {
+  // A dashpot beside the spring: c omega = k tan(30 deg), so the force leads the travel by 30 deg,
+  // as the chamber's pile does; its amplitude is k A / cos(30 deg).
+  const double k = 1e6, c = k * std::tan(pi / 6.0) / (2.0 * pi * frequency);
+  const auto plant = [&](double u, double v, double) { return u > 0.0 ? std::max(k * u + c * v, 0.0) : 0.0; };
+  CycleServoState st;
+  const std::vector<Extremes> e = run_plant(drive(50.0, 40.0, 1e-5), plant, 16, st);
+  EXPECT_NEAR(e.back().max, 90.0, 0.5);
+  EXPECT_NEAR(e.back().min, 10.0, 0.5);
+}
+
+TEST(CycleServo, HoldsThePeaksWhileThePackingStiffensFasterThanOnceACycleCanFollow) {
+  // The stiffness grows ten-fold as the wall pushes in over what would be the first five
+  // cycles' travel, as a loose pile's does while it compacts. A path learnt once a cycle
+  // overshoots the upper peak in the first cycles (by over 2x); the hold keeps the force within
+  // one step's travel of it, at most 1e7 N/m x 2 pi f A dt = 2.5 N.
+  const double full = 5.0 * 2.0 * 4e-5;  // m of inward travel to full stiffness
+  double pushed = 0.0, last = 0.0;
+  const auto plant = [&](double u, double, double) {
+    pushed += std::max(u - last, 0.0);
+    last = u;
+    const double k = 1e6 * (1.0 + 9.0 * std::min(pushed / full, 1.0));
+    return k * std::max(u, 0.0);
+  };
+  CycleServoState st;
+  const std::vector<Extremes> e = run_plant(drive(50.0, 40.0, 4e-5), plant, 20, st);
+  for (std::size_t n = 0; n < e.size(); ++n) {
+    EXPECT_LT(e[n].max, 92.5) << "cycle " << n;
+    if (n > 0) {
+      EXPECT_GT(e[n].min, 7.5) << "cycle " << n;  // the first starts from no contact
+    }
+  }
+  EXPECT_NEAR(e.back().max, 90.0, 0.5);
+  EXPECT_NEAR(e.back().min, 10.0, 0.5);
 }
 
 TEST(CycleServo, ARestartFromThePackedStateContinuesBitForBit) {
