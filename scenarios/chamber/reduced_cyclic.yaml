@@ -69,11 +69,12 @@ stages:
     steps: 6000
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 8.0e4, max_speed: 0.1}
+  # The cycle servo learns the pile's resilient travel (README, "The cycle servo").
   - name: cyclic
     duration: 0.4
     wall_motion:
-      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 8.0e4, cyclic_amplitude: 7.0e4,
-                cyclic_frequency: 50.0, max_speed: 1.0}
+      sleeper: {type: cycle_servo, direction: [0, 0, -1], target_stress: 8.0e4, cyclic_amplitude: 7.0e4,
+                cyclic_frequency: 50.0, travel_amplitude: 1.0e-3, max_speed: 5.0}
 measure:
   test: cyclic
   stage: cyclic

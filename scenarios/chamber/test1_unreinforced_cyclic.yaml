@@ -78,24 +78,32 @@ stages:
   # Cyclic loading (Sadeghi 2008, 002 Tables 3-4): 150 kPa peak. The minimum of the cycle is not
   # given; 10 kPa keeps the sleeper seated. Mean (peak + min) / 2 = 80 kPa, amplitude
   # (peak - min) / 2 = 70 kPa: another minimum is --set stages.cyclic.wall_motion.sleeper.target_stress=...
-  # and ...cyclic_amplitude=... . Steps per cycle are a choice: at the 1e-5 s scaled step, 50 Hz
-  # of scaled time is 2,000 steps per cycle (the real 8.25 Hz needs mass_scaling off, README). The
-  # servo may move the sleeper at up to 1 m/s: the resilient travel of a cycle needs it (README,
-  # "Time scaling").
+  # and ...cyclic_amplitude=... . The sleeper is brought to the mean by a servo, then cycled by
+  # the cycle servo (engine/walls/cycle_servo.hpp), which learns the pile's resilient travel.
+  # Steps per cycle are a choice (README, "Time scaling"): at the 1e-5 s scaled step, 75 Hz of
+  # scaled time is 1,333 steps per cycle (the real 8.25 Hz needs mass_scaling off, README).
   - name: preload
     steps: 5000
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 8.0e4, max_speed: 0.05}
   - name: cyclic
-    duration: 400.0            # 20,000 cycles at 50 Hz
+    duration: 266.6666667      # 20,000 cycles at 75 Hz
     wall_motion:
-      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 8.0e4, cyclic_amplitude: 7.0e4,
-                cyclic_frequency: 50.0, max_speed: 1.0}
+      sleeper: {type: cycle_servo, direction: [0, 0, -1], target_stress: 8.0e4, cyclic_amplitude: 7.0e4,
+                cyclic_frequency: 75.0, travel_amplitude: 1.0e-3, max_speed: 5.0}
+measure:
+  test: cyclic
+  stage: cyclic
+  force: [sleeper]
+  gauge: [floor, sleeper]
+  area: 0.0875
+  frequency: 75.0
 output:
   directory: out/chamber_test1_cyclic
-  timeseries_every: 1000
+  # 20 rows a cycle for cycle_envelope.py; a snapshot every 15 cycles (26 MB each).
+  timeseries_every: 67
   progress_seconds: 30
-  snapshot_every: 5000
+  snapshot_every: 20000
   # Six 300 mm measurement spheres, evenly spread (3 x 2) at mid-depth of a 300 mm layer, as the
   # seed; they reach past the walls and the surface, where PFC counts empty space as void.
   porosity_spheres:

@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Per-cycle stress envelope, settlement and sleeper speed of a cyclic chamber run.
+
+usage: cycle_envelope.py RUN_DIR [--wall sleeper] [--area A] [--stage cyclic] [--cycles 1,10,100]
+
+Reads RUN_DIR/timeseries.csv (the wall's force and velocity columns) and RUN_DIR/measure.csv
+(`measure: test: cyclic`, the permanent settlement per cycle). The cycle's frequency is read from
+the rows of the stage: a cycle starts where the measure's cycle count does. Per cycle it fits the
+stress with a mean, a drift and three harmonics (as the cycle servo does) and prints the fitted
+peaks, the raw 2-98 % range, the fit's rms residual and the settlement; then a summary over the
+second half of the cycles, with the 95th-percentile sleeper speed.
+"""
+import argparse
+import csv
+import math
+import os
+
+import numpy as np
+
+
+def fit_peaks(phase, stress):
+    """Peaks of mean + drift + three harmonics fitted to (phase in [0, 1), stress), without drift."""
+    def columns(s):
+        return [np.ones_like(s), s - 0.5] + [g(2 * math.pi * h * s) for h in (1, 2, 3) for g in (np.sin, np.cos)]
+    a = np.stack(columns(phase), 1)
+    c, *_ = np.linalg.lstsq(a, stress, rcond=None)
+    residual = float(np.sqrt(np.mean((a @ c - stress) ** 2)))
+    c[1] = 0.0
+    s = np.linspace(0.0, 1.0, 256, endpoint=False) + 0.5 / 256
+    y = np.stack(columns(s), 1) @ c
+    return float(y.min()), float(y.max()), residual
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--wall", default="sleeper")
+    ap.add_argument("--area", type=float, help="m^2 (default: the wall's stress column)")
+    ap.add_argument("--stage", default="cyclic")
+    ap.add_argument("--cycles", default="1,5,10,20,50,100,200,500,1000")
+    args = ap.parse_args()
+    rows = [r for r in csv.DictReader(open(os.path.join(args.run_dir, "timeseries.csv"))) if r["stage"] == args.stage]
+    if len(rows) < 2:
+        raise SystemExit(f"{args.run_dir}/timeseries.csv: no rows in stage '{args.stage}'")
+    measure = list(csv.DictReader(open(os.path.join(args.run_dir, "measure.csv"))))
+    settlement = {int(r["cycle"]): 1e3 * float(r["displacement"]) for r in measure}
+    t = np.array([float(r["time"]) for r in rows])
+    # Compression positive: the spheres push the sleeper up (+z force), and the time series'
+    # stress column is negative in compression.
+    if args.area:
+        stress = np.array([float(r[f"{args.wall}_fz"]) / args.area / 1e3 for r in rows])
+    else:
+        stress = np.array([-float(r[f"{args.wall}_stress"]) / 1e3 for r in rows])
+    speed = np.array([abs(float(r[f"{args.wall}_vz"])) for r in rows])
+    # The measure's cycles span the stage: its duration over their count is the period.
+    cycles = max(settlement)
+    period = (t[-1] - t[0] + (t[1] - t[0])) / cycles
+    phase = (t - t[0] + (t[1] - t[0])) / period
+    index = np.floor(phase + 1e-9).astype(int)
+    out = []
+    for n in range(cycles):
+        m = index == n
+        if m.sum() < 16:
+            continue
+        lo, hi, res = fit_peaks(phase[m] - n, stress[m])
+        out.append((n + 1, lo, hi, np.percentile(stress[m], 2), np.percentile(stress[m], 98), res,
+                    settlement.get(n + 1, float("nan"))))
+    shown = {int(c) for c in args.cycles.split(",")}
+    print(f"{args.run_dir}: {cycles} cycles, period {period:.6g} s")
+    print("   N  fitted peaks (kPa)   raw 2-98 % (kPa)   fit rms (kPa)  settlement (mm)")
+    for n, lo, hi, p2, p98, res, s in out:
+        if n in shown or n == cycles:
+            print(f"{n:4d}  {lo:7.1f} .. {hi:6.1f}   {p2:7.1f} .. {p98:6.1f}   {res:8.1f}     {s:8.2f}")
+    late = [o for o in out if o[0] > cycles // 2]
+    print(f"cycles {late[0][0]}-{late[-1][0]}: fitted peaks {min(o[1] for o in late):.1f}-{max(o[1] for o in late):.1f}"
+          f" .. {min(o[2] for o in late):.1f}-{max(o[2] for o in late):.1f} kPa,"
+          f" mean {np.mean([o[1] for o in late]):.1f} .. {np.mean([o[2] for o in late]):.1f};"
+          f" worst fitted upper peak over all cycles {max(o[2] for o in out):.1f} kPa (N = {max(out, key=lambda o: o[2])[0]});"
+          f" sleeper speed 95th percentile {np.percentile(speed, 95):.3g} m/s")
+
+
+if __name__ == "__main__":
+    main()
