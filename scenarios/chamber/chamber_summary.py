@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Summary of a chamber run: sleeper pressure vs settlement, normal stiffness, breakages, porosity.
 
-usage: chamber_summary.py RUN_DIR [--area A] [--plot FILE.png]
+usage: chamber_summary.py RUN_DIR [--area A] [--plot FILE.png] [--sleeper-lo Z]
 
 Settlement is the sleeper's downward travel since the start of the first loading stage
 (monotonic, preload or cyclic); pressure is its vertical contact force over its area (m^2,
@@ -9,6 +9,11 @@ default 0.0875, the 250 x 350 mm sleeper). Normal stiffness = pressure / settlem
 seed's definition: 19.7 kPa/mm for Test 1), as the secant at the last row and a least-squares
 slope through the origin. Breakages are counted from the start of loading (bonds broken while
 pouring are reported apart).
+
+With --sleeper-lo (the z of the sleeper box's underside in the scenario, m) it also splits the
+ballast breakages of the loading (bodies listed in bodies.csv) by thirds of the layer's depth
+under the seated sleeper. The seed's layers are 100 mm thirds of a 300 mm layer; ours is ~250 mm
+deep, so its 200-300 mm band is mostly the sleeper's own travel, and thirds compare like with like.
 """
 import argparse
 import csv
@@ -22,6 +27,7 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--area", type=float, default=0.0875)
     ap.add_argument("--plot")
+    ap.add_argument("--sleeper-lo", type=float)
     a = ap.parse_args()
     rows = list(csv.DictReader(open(os.path.join(a.run, "timeseries.csv"))))
     load = [r for r in rows if r["stage"] in LOADING]
@@ -52,6 +58,8 @@ def main():
     if s[-1] > 0:
         fit = sum(x * y for x, y in zip(s, p)) / sum(x * x for x in s)
         print(f"normal stiffness: secant {p[-1] / s[-1]:.2f} kPa/mm at {s[-1]:.2f} mm, fit through 0 {fit:.2f} kPa/mm")
+    if a.sleeper_lo is not None:
+        breaks_by_third(a.run, a.sleeper_lo + float(load[0]["sleeper_dz"]), float(load[0]["time"]))
     if a.plot:
         import matplotlib
         matplotlib.use("Agg")
@@ -65,6 +73,20 @@ def main():
         ax[1].set_ylabel("bond breakages")
         fig.tight_layout()
         fig.savefig(a.plot, dpi=120)
+
+
+def breaks_by_third(run, depth, start):
+    """Ballast breakages from `start` (s) by thirds of the seated layer, `depth` m deep."""
+    bodies_csv = os.path.join(run, "bodies.csv")
+    bodies = {r["body"] for r in csv.DictReader(open(bodies_csv))} if os.path.exists(bodies_csv) else None
+    z = [float(r["z"]) for r in csv.DictReader(open(os.path.join(run, "breaks.csv")))
+         if float(r["time"]) >= start and (bodies is None or r["body"] in bodies)]
+    third = depth / 3.0
+    counts = [sum(1 for v in z if v >= 2 * third), sum(1 for v in z if third <= v < 2 * third),
+              sum(1 for v in z if v < third)]
+    which = "ballast bodies" if bodies is not None else "all bonds (no bodies.csv)"
+    print(f"layer {1e3 * depth:.0f} mm deep under the seated sleeper; breakages of {which} by third, "
+          f"top / middle / bottom: {counts[0]} / {counts[1]} / {counts[2]} (of {len(z)})")
 
 
 if __name__ == "__main__":
