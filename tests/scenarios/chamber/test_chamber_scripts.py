@@ -1,0 +1,87 @@
+"""The chamber folder's analysis scripts against inputs whose answer is known.
+
+    python3 tests/scenarios/chamber/test_chamber_scripts.py
+"""
+
+import contextlib
+import csv
+import io
+import math
+import pathlib
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+CHAMBER = pathlib.Path(__file__).resolve().parents[3] / "scenarios" / "chamber"
+sys.path.insert(0, str(CHAMBER))
+import chamber_summary  # noqa: E402
+import cycle_envelope  # noqa: E402
+
+
+def waveform(s):
+    """80 kPa mean, 70 kPa first harmonic and a 10 kPa second harmonic: not a pure sine."""
+    return 80.0 + 70.0 * np.sin(2 * math.pi * s) + 10.0 * np.cos(4 * math.pi * s)
+
+
+class CycleEnvelopeTest(unittest.TestCase):
+    def test_fitted_peaks_leave_out_the_drift(self):
+        s = (np.arange(400) + 0.5) / 400
+        lo, hi, rms = cycle_envelope.fit_peaks(s, waveform(s) + 30.0 * (s - 0.5))
+        dense = waveform(np.linspace(0.0, 1.0, 100001))
+        self.assertAlmostEqual(hi, dense.max(), delta=0.05)
+        self.assertAlmostEqual(lo, dense.min(), delta=0.05)
+        self.assertLess(rms, 1e-9)
+
+    def test_a_run_directory_gives_each_cycles_peaks_and_settlement(self):
+        with tempfile.TemporaryDirectory() as run:
+            run = pathlib.Path(run)
+            period, rows_per_cycle, cycles, area = 0.02, 100, 3, 0.05
+            with open(run / "timeseries.csv", "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["step", "time", "stage", "sleeper_fz", "sleeper_vz", "sleeper_stress"])
+                for k in range(1, cycles * rows_per_cycle + 1):
+                    t = k * period / rows_per_cycle
+                    kpa = float(waveform(np.array([t / period]))[0])
+                    w.writerow([k, t, "cyclic", kpa * 1e3 * area, 0.1, -kpa * 1e3])
+            with open(run / "measure.csv", "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["step", "displacement", "cycle"])
+                for n in range(1, cycles + 1):
+                    w.writerow([n * rows_per_cycle, 1e-3 * n, n])
+            out = io.StringIO()
+            argv = sys.argv
+            sys.argv = ["cycle_envelope.py", str(run), "--cycles", "2"]
+            try:
+                with contextlib.redirect_stdout(out):
+                    cycle_envelope.main()
+            finally:
+                sys.argv = argv
+            lines = out.getvalue().splitlines()
+            dense = waveform(np.linspace(0.0, 1.0, 100001))
+            second = next(l for l in lines if l.split() and l.split()[0] == "2").split()
+            self.assertAlmostEqual(float(second[1]), dense.min(), delta=0.2)
+            self.assertAlmostEqual(float(second[3]), dense.max(), delta=0.2)
+            self.assertAlmostEqual(float(second[-1]), 2.0)  # settlement, mm
+            self.assertIn("period 0.02 s", lines[0])
+
+
+class BreaksByThirdTest(unittest.TestCase):
+    def test_only_ballast_breaks_of_the_loading_count(self):
+        with tempfile.TemporaryDirectory() as run:
+            run = pathlib.Path(run)
+            (run / "bodies.csv").write_text("body,template\n1,t1\n2,t2\n")
+            breaks = [(0.5, 0.25, 1), (0.5, 0.15, 2), (0.5, 0.05, 1), (0.5, 0.04, 2),
+                      (0.5, 0.25, 9),  # a geocell body: not ballast
+                      (0.1, 0.25, 1)]  # before the loading started
+            (run / "breaks.csv").write_text("time,z,body\n" + "".join(f"{t},{z},{b}\n" for t, z, b in breaks))
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                chamber_summary.breaks_by_third(str(run), 0.3, 0.2)
+            self.assertIn("300 mm deep", out.getvalue())
+            self.assertIn("1 / 1 / 2 (of 4)", out.getvalue())
+
+
+if __name__ == "__main__":
+    unittest.main()
