@@ -2,10 +2,13 @@
 """Per-cycle stress envelope, settlement and sleeper speed of a cyclic chamber run.
 
 usage: cycle_envelope.py RUN_DIR [--wall sleeper] [--area A] [--stage cyclic] [--cycles 1,10,100]
+                         [--frequency F]
 
-Reads RUN_DIR/timeseries.csv (the wall's force and velocity columns) and RUN_DIR/measure.csv
-(`measure: test: cyclic`, the permanent settlement per cycle). The cycle's frequency is read from
-the rows of the stage: a cycle starts where the measure's cycle count does. Per cycle it fits the
+Reads RUN_DIR/timeseries.csv (the wall's force, displacement and velocity columns) and
+RUN_DIR/measure.csv (`measure: test: cyclic`, the permanent settlement per cycle), whose cycle
+count over the stage's duration gives the frequency. A run still under way has no measure.csv
+yet: give --frequency (Hz), and the settlement is the wall's downward travel since the stage's
+first row, read as the measure does at each cycle's load minimum (phase n - 1/4). Per cycle it fits the
 stress with a mean, a drift and three harmonics (as the cycle servo does) and prints the fitted
 peaks, the raw 2-98 % range, the fit's rms residual and the settlement; then a summary over the
 second half of the cycles, with the 95th-percentile sleeper speed.
@@ -38,13 +41,28 @@ def main():
     ap.add_argument("--area", type=float, help="m^2 (default: the wall's stress column)")
     ap.add_argument("--stage", default="cyclic")
     ap.add_argument("--cycles", default="1,5,10,20,50,100,200,500,1000")
+    ap.add_argument("--frequency", type=float, help="Hz; needed without measure.csv")
     args = ap.parse_args()
     rows = [r for r in csv.DictReader(open(os.path.join(args.run_dir, "timeseries.csv"))) if r["stage"] == args.stage]
     if len(rows) < 2:
         raise SystemExit(f"{args.run_dir}/timeseries.csv: no rows in stage '{args.stage}'")
-    measure = list(csv.DictReader(open(os.path.join(args.run_dir, "measure.csv"))))
-    settlement = {int(r["cycle"]): 1e3 * float(r["displacement"]) for r in measure}
     t = np.array([float(r["time"]) for r in rows])
+    dt_row = t[1] - t[0]
+    measure_csv = os.path.join(args.run_dir, "measure.csv")
+    if os.path.exists(measure_csv):
+        settlement = {int(r["cycle"]): 1e3 * float(r["displacement"]) for r in csv.DictReader(open(measure_csv))}
+        cycles = max(settlement)
+        # The measure's cycles span the stage: its duration over their count is the period.
+        period = (t[-1] - t[0] + dt_row) / cycles
+    elif args.frequency:
+        period = 1.0 / args.frequency
+        cycles = int(np.floor((t[-1] - t[0] + dt_row) / period + 1e-9))
+        dz = np.array([float(r[f"{args.wall}_dz"]) for r in rows])
+        # As the measure does: at the load minimum of cycle n, phase n - 1/4 (the first row there).
+        at_minimum = np.floor((t - t[0] + dt_row) / period + 0.25 + 1e-9).astype(int)
+        settlement = {int(n): 1e3 * (dz[0] - dz[np.flatnonzero(at_minimum == n)[0]]) for n in range(1, cycles + 1)}
+    else:
+        raise SystemExit(f"{measure_csv}: not found (a run under way): give --frequency")
     # Compression positive: the spheres push the sleeper up (+z force), and the time series'
     # stress column is negative in compression.
     if args.area:
@@ -52,10 +70,7 @@ def main():
     else:
         stress = np.array([-float(r[f"{args.wall}_stress"]) / 1e3 for r in rows])
     speed = np.array([abs(float(r[f"{args.wall}_vz"])) for r in rows])
-    # The measure's cycles span the stage: its duration over their count is the period.
-    cycles = max(settlement)
-    period = (t[-1] - t[0] + (t[1] - t[0])) / cycles
-    phase = (t - t[0] + (t[1] - t[0])) / period
+    phase = (t - t[0] + dt_row) / period
     index = np.floor(phase + 1e-9).astype(int)
     out = []
     for n in range(cycles):

@@ -40,31 +40,37 @@ class CycleEnvelopeTest(unittest.TestCase):
             period, rows_per_cycle, cycles, area = 0.02, 100, 3, 0.05
             with open(run / "timeseries.csv", "w", newline="") as f:
                 w = csv.writer(f)
-                w.writerow(["step", "time", "stage", "sleeper_fz", "sleeper_vz", "sleeper_stress"])
+                w.writerow(["step", "time", "stage", "sleeper_fz", "sleeper_dz", "sleeper_vz", "sleeper_stress"])
                 for k in range(1, cycles * rows_per_cycle + 1):
                     t = k * period / rows_per_cycle
                     kpa = float(waveform(np.array([t / period]))[0])
-                    w.writerow([k, t, "cyclic", kpa * 1e3 * area, 0.1, -kpa * 1e3])
+                    # The sleeper steps 1 mm down at each cycle's load minimum (phase n - 1/4).
+                    down = math.floor(k / rows_per_cycle + 0.25 + 1e-9)
+                    w.writerow([k, t, "cyclic", kpa * 1e3 * area, -1e-3 * down, 0.1, -kpa * 1e3])
             with open(run / "measure.csv", "w", newline="") as f:
                 w = csv.writer(f)
                 w.writerow(["step", "displacement", "cycle"])
                 for n in range(1, cycles + 1):
                     w.writerow([n * rows_per_cycle, 1e-3 * n, n])
-            out = io.StringIO()
-            argv = sys.argv
-            sys.argv = ["cycle_envelope.py", str(run), "--cycles", "2"]
-            try:
-                with contextlib.redirect_stdout(out):
-                    cycle_envelope.main()
-            finally:
-                sys.argv = argv
-            lines = out.getvalue().splitlines()
             dense = waveform(np.linspace(0.0, 1.0, 100001))
-            second = next(l for l in lines if l.split() and l.split()[0] == "2").split()
-            self.assertAlmostEqual(float(second[1]), dense.min(), delta=0.2)
-            self.assertAlmostEqual(float(second[3]), dense.max(), delta=0.2)
-            self.assertAlmostEqual(float(second[-1]), 2.0)  # settlement, mm
-            self.assertIn("period 0.02 s", lines[0])
+            # With the measure's settlement, then (a run under way) from the sleeper's travel.
+            for extra in ([], ["--frequency", "50"]):
+                if extra:
+                    (run / "measure.csv").unlink()
+                out = io.StringIO()
+                argv = sys.argv
+                sys.argv = ["cycle_envelope.py", str(run), "--cycles", "2"] + extra
+                try:
+                    with contextlib.redirect_stdout(out):
+                        cycle_envelope.main()
+                finally:
+                    sys.argv = argv
+                lines = out.getvalue().splitlines()
+                second = next(l for l in lines if l.split() and l.split()[0] == "2").split()
+                self.assertAlmostEqual(float(second[1]), dense.min(), delta=0.2)
+                self.assertAlmostEqual(float(second[3]), dense.max(), delta=0.2)
+                self.assertAlmostEqual(float(second[-1]), 2.0)  # settlement, mm
+                self.assertIn("3 cycles, period 0.02 s", lines[0])
 
 
 class BreaksByThirdTest(unittest.TestCase):
