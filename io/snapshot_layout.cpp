@@ -267,15 +267,17 @@ WallTable read_walls(const h5::File& f) {
                                          : std::vector<std::uint8_t>(static_cast<std::size_t>(n), 1);
   t.placement = f.read<double>("/walls/placement", 9, n);
   t.drive = f.read<double>("/walls/drive", drive_columns.size(), n);
-  // Snapshots from before the cycle servo: no wall had one.
-  const bool current = f.exists("/walls/cycle_servo") && f.shape("/walls/cycle_servo").size() == 2 &&
-                       f.shape("/walls/cycle_servo")[1] != cycle_servo_columns_before_hold;
-  if (current) {
+  // Snapshots from before the cycle servo have no such dataset (no wall had one); those from
+  // before its hold have the older width, read only while no cycle was under way.
+  const bool stored = f.exists("/walls/cycle_servo");
+  const std::vector<std::uint64_t> shape = stored ? f.shape("/walls/cycle_servo") : std::vector<std::uint64_t>{};
+  const bool older = shape.size() == 2 && shape[1] == cycle_servo_columns_before_hold;
+  if (stored && !older) {
     t.cycle_servo = f.read<double>("/walls/cycle_servo", cycle_servo_columns, n);
     return t;
   }
   std::vector<double> travel_amplitude(static_cast<std::size_t>(n), 0.0);
-  if (f.exists("/walls/cycle_servo")) {
+  if (older) {
     const auto old = f.read<double>("/walls/cycle_servo", cycle_servo_columns_before_hold, n);
     for (std::int64_t k = 0; k < n; ++k) {
       const double* row = &old[static_cast<std::size_t>(k) * cycle_servo_columns_before_hold];

@@ -91,12 +91,13 @@ void close_cycle(const WallDrive& d, CycleServoState& st) {
     const double k = f.range() > 0.0 && u.range() > 0.0 ? f.range() / u.range() : st.stiffness;
     if (k > 0.0) {
       // travel[0] is the mean travel over the cycle: the drift term and harmonics average out.
-      const double met = travel[0] + (d.target_force - 0.5 * (f.high + f.low)) / k;
+      const double off_centre = d.target_force - 0.5 * (f.high + f.low);
+      const double met = travel[0] + off_centre / k;
       const double settling = st.has_met ? met - st.met_previous : 0.0;
       st.met_previous = met;
       st.has_met = true;
       st.stiffness = k;
-      const double w = weight_for(d.target_force - 0.5 * (f.high + f.low), st.centre_error, st.centre_weight);
+      const double w = weight_for(off_centre, st.centre_error, st.centre_weight);
       // The weight damps the surprise, not the drift the last cycle already had.
       next_end += w * (met + 1.5 * settling - next_end);
     }
@@ -179,11 +180,11 @@ double cycle_servo_speed(const WallDrive& d, CycleServoState& st, double time, d
     st.rhs_travel[r] += travel * phi[r];
   }
   const double s_next = (time + dt - d.start_time) / period - static_cast<double>(st.cycle);
-  const double ahead = path_at(st, s_next) - path_at(st, s);
+  const double next = path_at(st, s_next), ahead = next - path_at(st, s);
   // The hold (cycle_servo.hpp): no further in past the upper peak, no further out below the lower.
   const bool above = force > d.target_force + d.cyclic_amplitude, below = force < d.target_force - d.cyclic_amplitude;
   if ((above && ahead > 0.0) || (below && ahead < 0.0)) st.hold -= ahead;
-  double speed = (path_at(st, s_next) + st.hold - travel) / dt;
+  double speed = (next + st.hold - travel) / dt;
   if (d.max_speed > 0.0) speed = std::clamp(speed, -d.max_speed, d.max_speed);
   return speed;
 }

@@ -38,6 +38,7 @@ struct Spring {
   double k = 1e6;          // N/m
   double settling = 0.0;   // m per second the rest point moves away
   [[nodiscard]] double force(double u, double t) const { return k * std::max(u - settling * t, 0.0); }
+  [[nodiscard]] double operator()(double u, double, double t) const { return force(u, t); }
 };
 
 struct Extremes {
@@ -45,19 +46,24 @@ struct Extremes {
   double min = std::numeric_limits<double>::infinity();
 };
 
-/// Runs `cycles` cycles; returns the force extremes of the last one.
-Extremes run(const WallDrive& d, const Spring& plant, int cycles, CycleServoState& st, double& u, double& t) {
-  Extremes last;
+/// Runs `cycles` cycles on a plant F(u, du/dt, t), advancing the travel `u` and the time `t`;
+/// returns the force extremes of every cycle.
+template <class Plant>
+std::vector<Extremes> run(const WallDrive& d, const Plant& plant, int cycles, CycleServoState& st, double& u,
+                          double& t) {
+  std::vector<Extremes> per_cycle(static_cast<std::size_t>(cycles));
+  const double t0 = t;
+  double speed = 0.0;
   for (int n = 0; n < cycles * steps_per_cycle; ++n) {
-    const double f = plant.force(u, t);
-    if (n >= (cycles - 1) * steps_per_cycle) {
-      last.max = std::max(last.max, f);
-      last.min = std::min(last.min, f);
-    }
-    u += dt * cycle_servo_speed(d, st, t, dt, u, f);
-    t = static_cast<double>(n + 1) * dt;
+    const double f = plant(u, speed, t);
+    Extremes& e = per_cycle[static_cast<std::size_t>(n / steps_per_cycle)];
+    e.max = std::max(e.max, f);
+    e.min = std::min(e.min, f);
+    speed = cycle_servo_speed(d, st, t, dt, u, f);
+    u += dt * speed;
+    t = t0 + static_cast<double>(n + 1) * dt;
   }
-  return last;
+  return per_cycle;
 }
 
 TEST(CycleServo, ReachesThePeaksOfTheTargetOnASpring) {
@@ -66,7 +72,7 @@ TEST(CycleServo, ReachesThePeaksOfTheTargetOnASpring) {
   CycleServoState st;
   double u = 0.0, t = 0.0;
   // At most x1.5 per cycle: 4 cycles to grow, then the fitted peaks are exact.
-  const Extremes e = run(d, Spring{}, 8, st, u, t);
+  const Extremes e = run(d, Spring{}, 8, st, u, t).back();
   EXPECT_NEAR(e.max, 90.0, 0.5);
   EXPECT_NEAR(e.min, 10.0, 0.5);
   EXPECT_NEAR(st.stiffness, 1e6, 1e3);
@@ -79,7 +85,7 @@ TEST(CycleServo, FollowsAPackingThatSettlesUnderTheLoad) {
   const Spring settling{1e6, 1e-5 * frequency};
   CycleServoState st;
   double u = 0.0, t = 0.0;
-  const Extremes e = run(drive(50.0, 40.0, 4e-5), settling, 12, st, u, t);
+  const Extremes e = run(drive(50.0, 40.0, 4e-5), settling, 12, st, u, t).back();
   EXPECT_NEAR(e.max, 90.0, 0.5);
   EXPECT_NEAR(e.min, 10.0, 0.5);
   // Without the settling prediction the mean would trail by k x 10 um = 10 N.
@@ -88,41 +94,12 @@ TEST(CycleServo, FollowsAPackingThatSettlesUnderTheLoad) {
 
 TEST(CycleServo, MeetsThePeaksOfAStiffeningResponseNotJustItsFirstHarmonic) {
   // F = k x + k x^2 / x0 puts harmonics into the force; the peaks must still be 90 and 10 N.
-  struct Stiffening {
-    double force(double u) const { return u > 0.0 ? 1e6 * u + 1e6 * u * u / 2e-5 : 0.0; }
-  } plant;
-  const WallDrive d = drive(50.0, 40.0, 2e-5);
+  const auto plant = [](double u, double, double) { return u > 0.0 ? 1e6 * u + 1e6 * u * u / 2e-5 : 0.0; };
   CycleServoState st;
   double u = 0.0, t = 0.0;
-  Extremes last;
-  for (int n = 0; n < 20 * steps_per_cycle; ++n) {
-    const double f = plant.force(u);
-    if (n >= 19 * steps_per_cycle) {
-      last.max = std::max(last.max, f);
-      last.min = std::min(last.min, f);
-    }
-    u += dt * cycle_servo_speed(d, st, t, dt, u, f);
-    t = static_cast<double>(n + 1) * dt;
-  }
+  const Extremes last = run(drive(50.0, 40.0, 2e-5), plant, 20, st, u, t).back();
   EXPECT_NEAR(last.max, 90.0, 0.5);
   EXPECT_NEAR(last.min, 10.0, 0.5);
-}
-
-/// Runs `cycles` cycles on a plant F(u, du/dt, t); returns the extremes of every cycle.
-template <class Plant>
-std::vector<Extremes> run_plant(const WallDrive& d, const Plant& plant, int cycles, CycleServoState& st) {
-  std::vector<Extremes> per_cycle(static_cast<std::size_t>(cycles));
-  double u = 0.0, speed = 0.0;
-  for (int n = 0; n < cycles * steps_per_cycle; ++n) {
-    const double t = static_cast<double>(n) * dt;
-    const double f = plant(u, speed, t);
-    Extremes& e = per_cycle[static_cast<std::size_t>(n / steps_per_cycle)];
-    e.max = std::max(e.max, f);
-    e.min = std::min(e.min, f);
-    speed = cycle_servo_speed(d, st, t, dt, u, f);
-    u += dt * speed;
-  }
-  return per_cycle;
 }
 
 TEST(CycleServo, MeetsThePeaksOfAForceThatLeadsTheTravel) {
@@ -131,7 +108,8 @@ TEST(CycleServo, MeetsThePeaksOfAForceThatLeadsTheTravel) {
   const double k = 1e6, c = k * std::tan(pi / 6.0) / (2.0 * pi * frequency);
   const auto plant = [&](double u, double v, double) { return u > 0.0 ? std::max(k * u + c * v, 0.0) : 0.0; };
   CycleServoState st;
-  const std::vector<Extremes> e = run_plant(drive(50.0, 40.0, 1e-5), plant, 16, st);
+  double u = 0.0, t = 0.0;
+  const std::vector<Extremes> e = run(drive(50.0, 40.0, 1e-5), plant, 16, st, u, t);
   EXPECT_NEAR(e.back().max, 90.0, 0.5);
   EXPECT_NEAR(e.back().min, 10.0, 0.5);
 }
@@ -150,7 +128,8 @@ TEST(CycleServo, HoldsThePeaksWhileThePackingStiffensFasterThanOnceACycleCanFoll
     return k * std::max(u, 0.0);
   };
   CycleServoState st;
-  const std::vector<Extremes> e = run_plant(drive(50.0, 40.0, 4e-5), plant, 20, st);
+  double u = 0.0, t = 0.0;
+  const std::vector<Extremes> e = run(drive(50.0, 40.0, 4e-5), plant, 20, st, u, t);
   for (std::size_t n = 0; n < e.size(); ++n) {
     EXPECT_LT(e[n].max, 92.5) << "cycle " << n;
     if (n > 0) {
