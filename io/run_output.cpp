@@ -53,6 +53,12 @@ std::string duration_text(double s) {
 
 }  // namespace
 
+double stage_seconds_left(double elapsed, double fraction_at_start, double fraction_now) {
+  const double done_here = fraction_now - fraction_at_start;
+  if (!(done_here > 0.0) || !(elapsed > 0.0)) return -1.0;
+  return elapsed * (1.0 - fraction_now) / done_here;
+}
+
 std::vector<std::string> timeseries_columns(const std::vector<std::string>& wall_names, std::size_t porosity_columns) {
   std::vector<std::string> out = {"step", "time", "stage", "dt", "kinetic", "potential", "contact_strain",
                                   "bond_strain", "slip_dissipated", "dashpot_dissipated", "damping_dissipated",
@@ -168,7 +174,8 @@ void RunOutput::run_started(const System& system) {
   root_ = system.reducer().rank() == 0;
   run_start_ = last_progress_ = Clock::now();
   run_start_step_ = system.step;
-  const auto spheres = system.stats().spheres;  // collective
+  const SystemStats stats = system.stats();  // collective
+  const auto spheres = stats.spheres;
   spheres_ = static_cast<double>(spheres);
   const double critical = system.critical_timestep();
   if (!root_) return;
@@ -184,9 +191,10 @@ void RunOutput::run_started(const System& system) {
   if (scenario_.output.breaks) breaks_ = std::make_unique<BreakLogWriter>(dir_ / "breaks.csv");
   if (!system.body_records.empty()) write_body_table(dir_ / "bodies.csv", system.body_records);
   if (!quiet_) {
-    std::printf("ballast: %s: %lld spheres, %zu walls, %zu bonds, dt %.4g s (critical %.4g s), %d rank(s)\n",
+    // Counts over all ranks: this rank's own bond list holds only its share (and ghosts' bonds).
+    std::printf("ballast: %s: %lld spheres, %zu walls, %lld bonds intact, dt %.4g s (critical %.4g s), %d rank(s)\n",
                 scenario_.name.c_str(), static_cast<long long>(spheres), system.walls.size(),
-                system.bonds.size(), system.settings.dt, critical, system.reducer().size());
+                static_cast<long long>(stats.bonds_intact), system.settings.dt, critical, system.reducer().size());
     std::fflush(stdout);
   }
 }
@@ -200,6 +208,7 @@ void RunOutput::stage_started(const System& system, const StageProgress& progres
   }
   stage_start_ = Clock::now();
   stage_start_step_ = system.step;
+  stage_start_fraction_ = std::max(0.0, progress.fraction);
   if (root_ && !quiet_) {
     std::printf("stage %zu/%zu '%s' from step %lld, t = %.6g s\n", progress.index + 1, scenario_.stages.size(),
                 progress.stage->name.c_str(), static_cast<long long>(system.step), system.time);
@@ -264,8 +273,7 @@ void RunOutput::progress_line(const System& system, const StageProgress& progres
   const double elapsed = std::chrono::duration<double>(Clock::now() - stage_start_).count();
   const auto steps = static_cast<double>(system.step - stage_start_step_);
   const double rate = elapsed > 0.0 ? steps / elapsed : 0.0;
-  double eta = -1.0;
-  if (progress.fraction > 0.0) eta = elapsed * (1.0 - progress.fraction) / progress.fraction;
+  const double eta = stage_seconds_left(elapsed, stage_start_fraction_, progress.fraction);
   std::printf("  step %lld  t %.6g s  stage '%s' %s  %.4g steps/s  %.3g particle-steps/s  ETA %s",
               static_cast<long long>(system.step), system.time, progress.stage->name.c_str(),
               progress.fraction >= 0.0 ? (std::to_string(static_cast<int>(100.0 * progress.fraction)) + "%").c_str() : "",

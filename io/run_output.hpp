@@ -29,6 +29,11 @@ std::vector<BodyRecord> read_body_table(const std::filesystem::path& file);
 /// the bodies its source run added in stages from the source's table.
 void merge_body_records(std::vector<BodyRecord>& records, const std::vector<BodyRecord>& more);
 
+/// Seconds left in a stage, from the time this process has spent on it and the fraction of it done
+/// when the process took it up and now. A restart takes a stage up part-done, so the rate counts
+/// only the fraction this process did; negative when no rate is known yet.
+double stage_seconds_left(double elapsed, double fraction_at_start, double fraction_now);
+
 /// CSV writer of one row per output step: step, time, stage, energies, counts, wall state.
 class TimeSeriesWriter {
  public:
@@ -92,6 +97,7 @@ class RunOutput final : public RunObserver {
   std::int64_t run_start_step_ = 0;
   double spheres_ = 0.0;  ///< global sphere count, for rates
   std::int64_t stage_start_step_ = 0;
+  double stage_start_fraction_ = 0.0;  ///< the stage's fraction done when this process took it up
   std::size_t breaks_written_ = 0;  ///< this rank's events already sent to the log
   /// Gathers this rank's new break events to rank 0 (collective) and writes them in (step, IDs)
   /// order, so the log does not depend on the rank count.

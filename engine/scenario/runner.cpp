@@ -149,6 +149,19 @@ void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, co
     }
     const double t0 = prog.start_time;
     const Vec3 travel_start = prog.travel_start;
+    // The fraction done by whichever of the stage's criteria is furthest along (-1 when unknown).
+    auto fraction_done = [&] {
+      double fraction = -1.0;
+      if (stage.steps) fraction = static_cast<double>(prog.steps) / static_cast<double>(std::max<std::int64_t>(*stage.steps, 1));
+      if (stage.duration) fraction = std::max(fraction, (system_.time - t0) / *stage.duration);
+      if (travel_wall)
+        fraction = std::max(fraction, (travel_wall->displacement() - travel_start).norm() / stage.travel->distance);
+      if (fraction < 0.0 && stage.max_steps > 0)
+        fraction = static_cast<double>(prog.steps) / static_cast<double>(stage.max_steps);
+      return std::min(fraction, 1.0);
+    };
+    // A resumed stage starts part-done; observers see how far (the ETA counts only what is left).
+    if (resumed) prog.fraction = fraction_done();
     observer.stage_started(system_, prog);
 
     bool met = false;
@@ -174,14 +187,7 @@ void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, co
       if (stop_flag_ != nullptr && prog.steps % 16 == 0 && system_.reducer().any(*stop_flag_ != 0))
         stop_requested_ = true;
 
-      double fraction = -1.0;
-      if (stage.steps) fraction = static_cast<double>(prog.steps) / static_cast<double>(std::max<std::int64_t>(*stage.steps, 1));
-      if (stage.duration) fraction = std::max(fraction, (system_.time - t0) / *stage.duration);
-      if (travel_wall)
-        fraction = std::max(fraction, (travel_wall->displacement() - travel_start).norm() / stage.travel->distance);
-      if (fraction < 0.0 && stage.max_steps > 0)
-        fraction = static_cast<double>(prog.steps) / static_cast<double>(stage.max_steps);
-      prog.fraction = std::min(fraction, 1.0);
+      prog.fraction = fraction_done();
       observer.step_done(system_, prog);
     }
     if (stop_requested_) observer.run_interrupted(system_, prog);
