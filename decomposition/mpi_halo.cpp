@@ -110,10 +110,10 @@ void MpiHalo::setup_partition(const Particles& p, const Domain& domain, double c
   const bool check = new_grid || rebalance_due_ ||
                      (settings_.rebalance_every > 0 && stats_.exchanges % settings_.rebalance_every == 0);
   if (new_grid) {
-    // Cells at least one ghost cutoff wide, so a 27-cell stencil finds every partner.
+    // Cells at least cutoff / m wide, so a stencil of m cells around finds every partner.
     grid_cutoff_ = cutoff;
     grid_domain_ = domain;
-    partition_.set_grid(domain, cutoff, size_);
+    partition_.set_grid(domain, cutoff / settings_.cells_per_cutoff, size_);
   }
   if (!check) return;
   rebalance_due_ = false;
@@ -122,7 +122,7 @@ void MpiHalo::setup_partition(const Particles& p, const Domain& domain, double c
   if (!first) reducer_.sum(w);
   stats_.imbalance = partition_.imbalance(w);
   if (new_grid || stats_.imbalance > settings_.rebalance_threshold) {
-    partition_.assign(w, settings_.method);
+    partition_.assign(w, settings_.method, settings_.cut_axes);
     if (!new_grid) ++stats_.repartitions;
     stats_.imbalance = partition_.imbalance(w);
   }
@@ -256,50 +256,67 @@ void MpiHalo::migrate(Particles& p, OwnedState& owned) {
   }
 }
 
+void MpiHalo::find_cell_targets(const std::array<int, 3>& c, const Domain& domain) {
+  const auto dims = partition_.dims();
+  const Vec3 len = domain.length();
+  const int m = settings_.cells_per_cutoff;
+  const std::size_t first = cell_targets_.size();
+  for (int dz = -m; dz <= m; ++dz)
+    for (int dy = -m; dy <= m; ++dy)
+      for (int dx = -m; dx <= m; ++dx) {
+        int nc[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+        Vec3 shift = Vec3::Zero();
+        bool inside = true;
+        for (int k = 0; k < 3; ++k) {
+          if (nc[k] >= 0 && nc[k] < dims[k]) continue;
+          if (!domain.periodic[k]) {
+            inside = false;
+            break;
+          }
+          // A cell across the low face sees this sphere one box length higher, and vice versa.
+          // A periodic axis is more than two cutoffs long, so one wrap reaches any stencil cell.
+          shift[k] = nc[k] < 0 ? len[k] : -len[k];
+          nc[k] = nc[k] < 0 ? nc[k] + dims[k] : nc[k] - dims[k];
+        }
+        if (!inside) continue;
+        const int q = partition_.owner(partition_.index(nc[0], nc[1], nc[2]));
+        if (q == rank_ && shift.squaredNorm() == 0.0) continue;
+        bool seen = false;
+        for (std::size_t t = first; t < cell_targets_.size() && !seen; ++t)
+          seen = cell_targets_[t].rank == q && cell_targets_[t].shift == shift;
+        if (!seen) cell_targets_.push_back(GhostTarget{q, shift});
+      }
+}
+
 void MpiHalo::build_ghosts(Particles& p, const Domain& domain) {
   const auto nranks = static_cast<std::size_t>(size_);
   std::vector<std::vector<Ghost>>& by_rank = by_rank_;
   by_rank.resize(nranks);
   for (auto& list : by_rank) list.clear();
   const auto dims = partition_.dims();
-  const Vec3 len = domain.length();
-  struct Target {
-    int rank;
-    Vec3 shift;
-  };
-  std::array<Target, 27> targets{};
+  // Targets depend on the cell only: find them once per occupied cell, not once per sphere.
+  for (std::size_t cell : touched_cells_) cell_slot_[cell] = -1;  // from the last exchange's grid
+  touched_cells_.clear();
+  cell_slot_.resize(partition_.cell_count(), -1);
+  cell_target_range_.clear();
+  cell_targets_.clear();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     std::array<int, 3> c = partition_.coords_of(p.x[i]);
     for (int k = 0; k < 3; ++k)
       if (!domain.periodic[k]) c[k] = std::clamp(c[k], 0, dims[k] - 1);
       else c[k] = ((c[k] % dims[k]) + dims[k]) % dims[k];
-    int n_targets = 0;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int nc[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
-          Vec3 shift = Vec3::Zero();
-          bool inside = true;
-          for (int k = 0; k < 3; ++k) {
-            if (nc[k] >= 0 && nc[k] < dims[k]) continue;
-            if (!domain.periodic[k]) {
-              inside = false;
-              break;
-            }
-            // A cell across the low face sees this sphere one box length higher, and vice versa.
-            shift[k] = nc[k] < 0 ? len[k] : -len[k];
-            nc[k] = nc[k] < 0 ? nc[k] + dims[k] : nc[k] - dims[k];
-          }
-          if (!inside) continue;
-          const int q = partition_.owner(partition_.index(nc[0], nc[1], nc[2]));
-          if (q == rank_ && shift.squaredNorm() == 0.0) continue;
-          bool seen = false;
-          for (int t = 0; t < n_targets && !seen; ++t)
-            seen = targets[static_cast<std::size_t>(t)].rank == q && targets[static_cast<std::size_t>(t)].shift == shift;
-          if (!seen) targets[static_cast<std::size_t>(n_targets++)] = Target{q, shift};
-        }
-    for (int t = 0; t < n_targets; ++t) {
-      const Target& tg = targets[static_cast<std::size_t>(t)];
+    const std::size_t cell = partition_.index(c[0], c[1], c[2]);
+    if (cell_slot_[cell] < 0) {
+      // The cell's targets are [cell_target_range_[slot], cell_target_range_[slot + 1]).
+      cell_slot_[cell] = static_cast<std::int32_t>(cell_target_range_.size());
+      touched_cells_.push_back(cell);
+      cell_target_range_.push_back(static_cast<std::uint32_t>(cell_targets_.size()));
+      find_cell_targets(c, domain);
+      cell_target_range_.push_back(static_cast<std::uint32_t>(cell_targets_.size()));
+    }
+    const auto slot = static_cast<std::size_t>(cell_slot_[cell]);
+    for (std::size_t t = cell_target_range_[slot]; t < cell_target_range_[slot + 1]; ++t) {
+      const GhostTarget& tg = cell_targets_[t];
       by_rank[static_cast<std::size_t>(tg.rank)].push_back(Ghost{static_cast<std::uint32_t>(i), tg.shift});
     }
   }

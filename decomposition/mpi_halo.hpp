@@ -16,6 +16,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct DecompositionSettings {
   PartitionMethod method = PartitionMethod::bisection;
   double rebalance_threshold = 1.1;  ///< repartition when max/mean rank work exceeds this
   int rebalance_every = 10;          ///< check the balance every this many exchanges (0 = never)
+  std::array<bool, 3> cut_axes = {true, true, true};  ///< axes bisection may cut (x, y, z)
+  /// Partition cells per ghost cutoff: cells are cutoff / this wide and ghosts come from this
+  /// many cells around, so the balance can be struck in finer slabs and the ghost layer is
+  /// thinner than whole cutoff-wide cells (1 is the classic 27-cell stencil).
+  int cells_per_cutoff = 2;
 };
 
 /// Communication counters for the performance summary and the weak-scaling check.
@@ -64,6 +70,11 @@ class MpiHalo final : public Halo {
     int rank;
     std::vector<Ghost> ghosts;
   };
+  /// A rank (with the periodic shift of the images it gets) that must see the spheres of a cell.
+  struct GhostTarget {
+    int rank;
+    Vec3 shift;
+  };
   /// Ghosts this rank holds from one rank: entries [first, first + count).
   struct RecvPlan {
     int rank;
@@ -76,6 +87,9 @@ class MpiHalo final : public Halo {
   void keep_own(Particles& p, OwnedState& owned);
   void migrate(Particles& p, OwnedState& owned);
   void build_ghosts(Particles& p, const Domain& domain);
+  /// The ghost targets of the cell at (clamped or wrapped) coordinates c, appended to
+  /// cell_targets_: every other rank, or periodic image, owning a cell within the stencil.
+  void find_cell_targets(const std::array<int, 3>& c, const Domain& domain);
   /// Sends send_[r] to every rank r and receives recv_[r]: counts by all-to-all, then
   /// point-to-point messages for the non-empty ones. Returns bytes sent.
   std::int64_t all_to_all(int tag);
@@ -90,6 +104,12 @@ class MpiHalo final : public Halo {
   DecompositionSettings settings_;
   CellPartition partition_;
   double grid_cutoff_ = 0.0;
+  // Ghost targets per cell, found once per exchange for the cells that hold owned spheres:
+  // cell_slot_[cell] indexes cell_target_range_ (-1: not yet found).
+  std::vector<std::int32_t> cell_slot_;
+  std::vector<std::uint32_t> cell_target_range_;
+  std::vector<GhostTarget> cell_targets_;
+  std::vector<std::size_t> touched_cells_;
   Domain grid_domain_;
   bool distributed_ = false;
   bool rebalance_due_ = false;

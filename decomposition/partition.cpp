@@ -57,7 +57,7 @@ double CellPartition::imbalance(std::span<const double> cell_work) const {
   return *std::max_element(w.begin(), w.end()) / (total / static_cast<double>(ranks_));
 }
 
-void CellPartition::assign(std::span<const double> cell_work, PartitionMethod method) {
+void CellPartition::assign(std::span<const double> cell_work, PartitionMethod method, std::array<bool, 3> cut_axes) {
   if (cell_work.size() != owner_.size()) throw std::invalid_argument("partition: work per cell has the wrong size");
   if (ranks_ == 1) {
     std::fill(owner_.begin(), owner_.end(), 0);
@@ -66,62 +66,109 @@ void CellPartition::assign(std::span<const double> cell_work, PartitionMethod me
   if (method == PartitionMethod::metis) {
     metis(cell_work);
   } else {
-    bisect(cell_work, {0, 0, 0}, dims_, 0, ranks_);
+    if (!cut_axes[0] && !cut_axes[1] && !cut_axes[2]) throw std::invalid_argument("partition: no axis may be cut");
+    bisect(cell_work, {0, 0, 0}, dims_, 0, ranks_, cut_axes);
   }
 }
 
-// Recursive coordinate bisection of the cell box [lo, hi): split the longest axis where the work
-// divides in proportion to the ranks on each side.
+namespace {
+
+/// Where to cut one axis of a cell box, and how far from its target share the work on the
+/// near side is then.
+struct AxisCut {
+  int cut = 1;  ///< slabs on the near side
+  double error = std::numeric_limits<double>::infinity();
+};
+
+/// The cut of a row of slab works that puts the share n_near / n of their sum on the near side
+/// as closely as whole slabs allow (at least one slab on each side).
+AxisCut best_cut(const std::vector<double>& slab, int n_near, int n) {
+  const double total = std::accumulate(slab.begin(), slab.end(), 0.0);
+  const double target = total * n_near / n;
+  AxisCut best;
+  double running = 0.0;
+  for (std::size_t s = 1; s < slab.size(); ++s) {
+    running += slab[s - 1];
+    const double err = std::abs(running - target);
+    if (err < best.error) best = {static_cast<int>(s), err};
+  }
+  if (total <= 0.0) best = {static_cast<int>(slab.size()) * n_near / n, 0.0};
+  best.cut = std::clamp(best.cut, 1, static_cast<int>(slab.size()) - 1);
+  return best;
+}
+
+}  // namespace
+
+// Recursive coordinate bisection of the cell box [lo, hi): cut where the work divides in
+// proportion to the ranks on each side. The axis is the longest of the box the work occupies,
+// not of the domain (Zoltan's RCB rule): a settled pile in a tall domain is cut across its width,
+// with the smaller face (fewer ghosts) and finer slabs, not between two of its few layers. If
+// whole slabs of that axis miss the target by more than `cut_tolerance` of the work, the axis
+// whose cut comes closest is taken instead. Work within a single slab on every axis leaves the
+// domain's longest axis. Only the axes in `cut_axes` are cut.
 void CellPartition::bisect(std::span<const double> work, std::array<int, 3> lo, std::array<int, 3> hi, int rank0,
-                           int nranks) {
+                           int nranks, std::array<bool, 3> cut_axes) {
+  constexpr double cut_tolerance = 0.01;
   if (nranks == 1) {
     for (int z = lo[2]; z < hi[2]; ++z)
       for (int y = lo[1]; y < hi[1]; ++y)
         for (int x = lo[0]; x < hi[0]; ++x) owner_[index(x, y, z)] = rank0;
     return;
   }
-  int axis = -1;
-  double longest = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double extent = (hi[k] - lo[k]) * size_[k];
-    if (hi[k] - lo[k] > 1 && extent > longest) {
-      longest = extent;
-      axis = k;
-    }
-  }
-  if (axis < 0) {  // a single cell left: it goes to the first rank, the others stay idle
-    bisect(work, lo, hi, rank0, 1);
-    return;
-  }
   const int n_left = nranks / 2;
-  std::vector<double> slab(static_cast<std::size_t>(hi[axis] - lo[axis]), 0.0);
+  std::array<std::vector<double>, 3> slabs;
+  for (std::size_t k = 0; k < 3; ++k) slabs[k].assign(static_cast<std::size_t>(hi[k] - lo[k]), 0.0);
+  double total = 0.0;
   for (int z = lo[2]; z < hi[2]; ++z)
     for (int y = lo[1]; y < hi[1]; ++y)
       for (int x = lo[0]; x < hi[0]; ++x) {
-        const int c[3] = {x, y, z};
-        slab[static_cast<std::size_t>(c[axis] - lo[axis])] += work[index(x, y, z)];
+        const double w = work[index(x, y, z)];
+        slabs[0][static_cast<std::size_t>(x - lo[0])] += w;
+        slabs[1][static_cast<std::size_t>(y - lo[1])] += w;
+        slabs[2][static_cast<std::size_t>(z - lo[2])] += w;
+        total += w;
       }
-  const double total = std::accumulate(slab.begin(), slab.end(), 0.0);
-  const double target = total * n_left / nranks;
-  // Cut after slab `cut - 1`; keep at least one slab on each side.
-  int cut = 1;
-  double best = std::numeric_limits<double>::infinity();
-  double running = 0.0;
-  for (int s = 1; s < static_cast<int>(slab.size()); ++s) {
-    running += slab[static_cast<std::size_t>(s - 1)];
-    const double err = std::abs(running - target);
-    if (err < best) {
-      best = err;
-      cut = s;
+  // The longest axis, over the slabs that hold work (`occupied`) or over all of them.
+  auto longest_axis = [&](bool occupied) {
+    int axis = -1;
+    double longest = 0.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto& row = slabs[k];
+      std::size_t first = 0, last = row.size();
+      if (occupied) {
+        while (first < row.size() && !(row[first] > 0.0)) ++first;
+        while (last > first && !(row[last - 1] > 0.0)) --last;
+      }
+      const double extent = static_cast<double>(last - first) * size_[k];
+      if (cut_axes[k] && last - first > 1 && extent > longest) {
+        longest = extent;
+        axis = static_cast<int>(k);
+      }
     }
+    return axis;
+  };
+  int axis = longest_axis(true);
+  std::array<AxisCut, 3> cuts;
+  if (axis >= 0) {
+    for (std::size_t k = 0; k < 3; ++k)
+      if (cut_axes[k] && slabs[k].size() > 1) cuts[k] = best_cut(slabs[k], n_left, nranks);
+    if (cuts[static_cast<std::size_t>(axis)].error > cut_tolerance * total)
+      for (std::size_t k = 0; k < 3; ++k)
+        if (cuts[k].error < cuts[static_cast<std::size_t>(axis)].error) axis = static_cast<int>(k);
+  } else {
+    axis = longest_axis(false);
+    if (axis < 0) {  // a single cell left: it goes to the first rank, the others stay idle
+      bisect(work, lo, hi, rank0, 1, cut_axes);
+      return;
+    }
+    cuts[static_cast<std::size_t>(axis)] = best_cut(slabs[static_cast<std::size_t>(axis)], n_left, nranks);
   }
-  if (total <= 0.0) cut = static_cast<int>(slab.size()) * n_left / nranks;
-  cut = std::clamp(cut, 1, static_cast<int>(slab.size()) - 1);
+  const int cut = cuts[static_cast<std::size_t>(axis)].cut;
   std::array<int, 3> mid_hi = hi, mid_lo = lo;
   mid_hi[axis] = lo[axis] + cut;
   mid_lo[axis] = lo[axis] + cut;
-  bisect(work, lo, mid_hi, rank0, n_left);
-  bisect(work, mid_lo, hi, rank0 + n_left, nranks - n_left);
+  bisect(work, lo, mid_hi, rank0, n_left, cut_axes);
+  bisect(work, mid_lo, hi, rank0 + n_left, nranks - n_left, cut_axes);
 }
 
 // METIS k-way partition of the cell graph (face neighbours, periodic wrap included), vertex
@@ -167,7 +214,7 @@ void CellPartition::metis(std::span<const double> work) {
                                          &nparts, nullptr, nullptr, options, &objval, part.data());
   if (status != METIS_OK) {
     // Too few cells or a disconnected graph for a contiguous partition: fall back to bisection.
-    bisect(work, {0, 0, 0}, dims_, 0, ranks_);
+    bisect(work, {0, 0, 0}, dims_, 0, ranks_, {true, true, true});
     return;
   }
   for (std::size_t c = 0; c < owner_.size(); ++c) owner_[c] = static_cast<int>(part[c]);

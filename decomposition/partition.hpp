@@ -24,7 +24,10 @@ class CellPartition {
   void set_grid(const Domain& domain, double min_cell, int ranks);
 
   /// Assigns cells to ranks from per-cell work (length cell_count()), balancing the sum.
-  void assign(std::span<const double> cell_work, PartitionMethod method);
+  /// Bisection cuts only the axes marked in `cut_axes` (LAMMPS' `processors * 1 1` pins the
+  /// ranks to slabs along x the same way); METIS ignores it.
+  void assign(std::span<const double> cell_work, PartitionMethod method,
+              std::array<bool, 3> cut_axes = {true, true, true});
 
   [[nodiscard]] std::size_t cell_count() const { return owner_.size(); }
   [[nodiscard]] const std::array<int, 3>& dims() const { return dims_; }
@@ -48,7 +51,8 @@ class CellPartition {
   [[nodiscard]] const Vec3& cell_size() const { return size_; }
 
  private:
-  void bisect(std::span<const double> work, std::array<int, 3> lo, std::array<int, 3> hi, int rank0, int nranks);
+  void bisect(std::span<const double> work, std::array<int, 3> lo, std::array<int, 3> hi, int rank0, int nranks,
+              std::array<bool, 3> cut_axes);
   void metis(std::span<const double> work);
 
   Domain domain_;

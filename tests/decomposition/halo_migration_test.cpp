@@ -59,9 +59,19 @@ spec::Scenario scenario(const std::vector<spec::ExplicitSphere>& spheres, double
   return sc;
 }
 
+/// Bisection pinned to x at 2 ranks and to x and y beyond: the run below needs rank boundaries
+/// its spheres cross, and a balance-driven cut of 26 spheres could fall anywhere.
+DecompositionSettings pinned_cuts(MPI_Comm comm) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  DecompositionSettings settings;
+  settings.cut_axes = {true, size > 2, false};
+  return settings;
+}
+
 /// A system with its halo (the halo must outlive every use of the system).
 struct Model {
-  explicit Model(const spec::Scenario& sc, MPI_Comm comm) : halo(comm) {
+  explicit Model(const spec::Scenario& sc, MPI_Comm comm) : halo(comm, pinned_cuts(comm)) {
     build_system(sc, sys);
     sys.set_halo(&halo);
     sys.settings.dt = dt;

@@ -39,6 +39,42 @@ TEST(CellPartition, BisectionFollowsWorkPiledAtTheBottom) {
   EXPECT_NEAR(p.imbalance(w), 1.0, 1e-12);
 }
 
+TEST(CellPartition, BisectionCutsAShallowPileAcrossItsWidth) {
+  // A domain tallest in z (2 x 2 x 4 m) with a pile in its lowest three cell layers, denser at
+  // the bottom (work 5 / 2 / 1 per cell): no cut between whole layers comes within 12 % of half
+  // the work, while a cut across x halves it exactly. The chamber scenarios are of this shape.
+  Domain d;
+  d.lo = Vec3(0, 0, 0);
+  d.hi = Vec3(2, 2, 4);
+  CellPartition p;
+  p.set_grid(d, 0.25, 2);
+  ASSERT_EQ(p.dims(), (std::array<int, 3>{8, 8, 16}));
+  std::vector<double> w(p.cell_count(), 0.0);
+  const double layer_work[3] = {5.0, 2.0, 1.0};
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) w[p.index(x, y, z)] = layer_work[z];
+  p.assign(w, PartitionMethod::bisection);
+  EXPECT_NEAR(p.imbalance(w), 1.0, 1e-12);
+  EXPECT_NE(p.owner(p.index(0, 0, 0)), p.owner(p.index(7, 0, 0)));
+  EXPECT_EQ(p.owner(p.index(0, 0, 0)), p.owner(p.index(0, 0, 15)));
+}
+
+TEST(CellPartition, BisectionCutsOnlyTheAllowedAxes) {
+  // Uniform work in a box longest in x: free, the cut is across x; pinned to z, it is across z
+  // and still balanced (LAMMPS' `processors 1 1 *`).
+  CellPartition p;
+  p.set_grid(box(false), 0.25, 2);
+  const std::vector<double> w(p.cell_count(), 1.0);
+  p.assign(w, PartitionMethod::bisection);
+  EXPECT_NE(p.owner(p.index(0, 0, 0)), p.owner(p.index(15, 0, 0)));
+  p.assign(w, PartitionMethod::bisection, {false, false, true});
+  EXPECT_NEAR(p.imbalance(w), 1.0, 1e-12);
+  EXPECT_EQ(p.owner(p.index(0, 0, 0)), p.owner(p.index(15, 7, 0)));
+  EXPECT_NE(p.owner(p.index(0, 0, 0)), p.owner(p.index(0, 0, 7)));
+  EXPECT_THROW(p.assign(w, PartitionMethod::bisection, {false, false, false}), std::invalid_argument);
+}
+
 TEST(CellPartition, MetisBalancesAndCoversEveryCell) {
   CellPartition p;
   p.set_grid(box(true), 0.25, 3);

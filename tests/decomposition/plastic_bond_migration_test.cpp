@@ -103,7 +103,13 @@ BondReading read_bond(const System& sys, MPI_Comm comm) {
 
 /// Runs the path; returns the bond force after each block of 50 steps and counts holder changes.
 std::vector<double> run(MPI_Comm comm, int& holder_changes, int& bad_copies) {
-  MpiHalo halo(comm);
+  // Ranks in slabs along x, the direction the pair is carried, so that it changes rank. With two
+  // spheres in one cell, bisection leaves the first slab of cells to rank 0; cutoff-wide cells
+  // keep the pair there for ~60 steps, longer than the 50-step samples that find its holder.
+  DecompositionSettings settings;
+  settings.cut_axes = {true, false, false};
+  settings.cells_per_cutoff = 1;
+  MpiHalo halo(comm, settings);
   System sys;
   build_system(scenario(), sys);
   sys.set_halo(&halo);
