@@ -49,7 +49,8 @@ YAML::Node tree(const ScenarioText& t) {
 std::string branch_difference(const ScenarioText& from, const ScenarioText& to, std::size_t through_stage) {
   const YAML::Node a = tree(from);
   const YAML::Node b = tree(to);
-  static const std::set<std::string> free_keys = {"name", "output", "measure", "stages"};
+  // The decomposition changes how the work is shared, not the model (results differ in roundoff).
+  static const std::set<std::string> free_keys = {"name", "output", "measure", "stages", "decomposition"};
   std::set<std::string> keys;
   for (const YAML::Node* root : {&a, &b})
     if (root->IsMap())

@@ -917,7 +917,7 @@ void read_mass_scaling(const MapReader& top, spec::Scenario& s) {
 void read_decomposition(const MapReader& top, spec::Scenario& s) {
   if (!top.has("decomposition")) return;
   const MapReader m(top.ctx(), top.at("decomposition"), top.path("decomposition"));
-  m.allow({"method", "rebalance_threshold", "rebalance_every"}, "the decomposition");
+  m.allow({"method", "rebalance_threshold", "rebalance_every", "cut_axes", "cells_per_cutoff"}, "the decomposition");
   if (m.has("method")) {
     s.decomposition.method = m.choice("method", {"bisection", "metis"}) == 0
                                  ? spec::Decomposition::Method::bisection
@@ -928,6 +928,18 @@ void read_decomposition(const MapReader& top, spec::Scenario& s) {
   if (s.decomposition.rebalance_threshold < 1.0)
     m.fail("rebalance_threshold", "expected a ratio of max to mean work of at least 1");
   s.decomposition.rebalance_every = m.integer_or("rebalance_every", 0, s.decomposition.rebalance_every);
+  if (m.has("cut_axes")) {
+    const std::string path = m.path("cut_axes");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("cut_axes"), path, 3);
+    if (list.size() != 3) m.fail("cut_axes", "expected a list of 3 booleans (x, y, z)");
+    for (std::size_t i = 0; i < 3; ++i)
+      s.decomposition.cut_axes[i] = yaml::read_bool(m.ctx(), list[i], element_path(path, i));
+    if (!s.decomposition.cut_axes[0] && !s.decomposition.cut_axes[1] && !s.decomposition.cut_axes[2])
+      m.fail("cut_axes", "expected at least one axis that may be cut");
+  }
+  s.decomposition.cells_per_cutoff = m.integer_or("cells_per_cutoff", 1, s.decomposition.cells_per_cutoff);
+  if (s.decomposition.cells_per_cutoff > 4)
+    m.fail("cells_per_cutoff", "expected 1 to 4 cells per ghost cutoff (the stencil grows as its cube)");
 }
 
 void read_output(const MapReader& top, spec::Scenario& s) {

@@ -283,7 +283,7 @@ void read_restart(const fs::path& step_dir, int rank, int ranks, const spec::Sce
     if (!differs.empty())
       throw SnapshotError(first.string() + ": cannot branch from it: " + differs + " differs between its scenario and " +
                           scenario.source_file + ", and the snapshot is in stage " + std::to_string(stage + 1) +
-                          " (stages up to it, and every key but name, output, measure and stages, must agree)");
+                          " (stages up to it, and every key but name, output, measure, decomposition and stages, must agree)");
   }
   const int writers = h0.ranks;
   // At the writer's rank count each rank reads its own file first, so spheres keep their order

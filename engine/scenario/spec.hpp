@@ -401,6 +401,8 @@ struct Decomposition {
   Method method = Method::bisection;
   double rebalance_threshold = 1.1;  ///< repartition when max/mean rank work exceeds this
   std::int64_t rebalance_every = 10;  ///< check every this many neighbour rebuilds (0 = never)
+  std::array<bool, 3> cut_axes = {true, true, true};  ///< axes bisection may cut (x, y, z)
+  std::int64_t cells_per_cutoff = 2;  ///< partition cells per ghost cutoff (ghost stencil reach)
 };
 
 /// The whole scenario.

@@ -48,6 +48,8 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
                                                                            : mpi::PartitionMethod::bisection;
   ds.rebalance_threshold = sc.decomposition.rebalance_threshold;
   ds.rebalance_every = static_cast<int>(sc.decomposition.rebalance_every);
+  ds.cut_axes = sc.decomposition.cut_axes;
+  ds.cells_per_cutoff = static_cast<int>(sc.decomposition.cells_per_cutoff);
   mpi::MpiHalo halo(MPI_COMM_WORLD, ds);
   system.set_halo(&halo);
   const std::string& dir = req.directory;

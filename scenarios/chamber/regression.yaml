@@ -3,26 +3,28 @@
 # timeseries.csv (or porosity.csv) over one stage's rows; the stored values are in
 # regression_references.yaml (rewrite with --update-references). Sleeper stress is negative in
 # compression, so scale -1e-3 gives kPa of compression. Tolerances: README.md, "Regression
-# suite" (several times the measured 1- vs 2-rank spread, with floors).
+# suite" (tiny: 1.5 x the largest departure over seven partitions of the same run, which change
+# nothing but the order of the force sums; reduced: not yet measured that way).
 cases:
-  # CI: seconds on a quiet machine. A smoke test of the chain (pour, seat, push, one cycle).
+  # CI: seconds on a quiet machine. A smoke test of the chain (pour, seat, push, one cycle). Its 24
+  # stones settle chaotically, so the pile and the push stress move with the last bits.
   - name: tiny
     scenario: ci_tiny.yaml
     metrics:
       - {name: porosity_settled, file: porosity.csv, column: porosity_mean, stage: settle, at: last,
-         tolerance: {absolute: 0.003}}
+         tolerance: {absolute: 0.04}}
       - {name: sleeper_seated_mm, column: sleeper_dz, stage: seat, at: last, scale: -1000.0,
-         tolerance: {relative: 0.02, absolute: 0.5}}
+         tolerance: {relative: 0.02, absolute: 1.5}}
       - {name: push_mm, column: sleeper_dz, stage: monotonic, at: last, minus: stage_start, scale: -1000.0,
          tolerance: {relative: 0.001}}
       - {name: push_kpa, column: sleeper_stress, stage: monotonic, at: mean_last_half, scale: -1.0e-3,
-         tolerance: {relative: 0.1, absolute: 2.0}}
+         tolerance: {relative: 0.1, absolute: 16.0}}
       - {name: push_peak_kpa, column: sleeper_stress, stage: monotonic, at: min, scale: -1.0e-3,
-         tolerance: {relative: 0.1, absolute: 5.0}}
+         tolerance: {relative: 0.1, absolute: 95.0}}
       - {name: cycle_mm, column: sleeper_dz, stage: cyclic, at: last, minus: stage_start, scale: -1000.0,
          tolerance: {relative: 0.1, absolute: 0.05}}
       - {name: porosity_end, file: porosity.csv, column: porosity_mean, stage: cyclic, at: last,
-         tolerance: {absolute: 0.005}}
+         tolerance: {absolute: 0.035}}
       - {name: bonds_broken, column: bonds_broken, at: last, tolerance: {absolute: 5}}
   # Nightly: ~100 clusters; pour, settle, seat, a 5 mm push, 3 cycles.
   - name: reduced

@@ -2,18 +2,18 @@
 # Each value has 17 significant digits; commit, date and ranks say where it was made.
 cases:
   - name: tiny
-    commit: "53438d54f239"
-    date: "2026-12-12T23:43:40Z"
+    commit: "2c358ba0b82d-dirty"
+    date: "2026-12-13T09:31:35Z"
     ranks: 2
     scenario_hash: "d894edb0d062047c"
     metrics:
-      - {name: porosity_settled, value: 0.45234032000000002, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
-      - {name: sleeper_seated_mm, value: 39.842172529999999, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
-      - {name: push_mm, value: 11.999999999999996, definition: "timeseries.csv sleeper_dz stage monotonic at last minus stage_start scale -1000"}
-      - {name: push_kpa, value: 6.9661551083409305, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
-      - {name: push_peak_kpa, value: 31.389320660000003, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
+      - {name: porosity_settled, value: 0.47370561, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
+      - {name: sleeper_seated_mm, value: 39.071637840000001, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
+      - {name: push_mm, value: 12.000000000000004, definition: "timeseries.csv sleeper_dz stage monotonic at last minus stage_start scale -1000"}
+      - {name: push_kpa, value: 3.8532363718368297, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
+      - {name: push_peak_kpa, value: 35.513394150000003, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
       - {name: cycle_mm, value: 0.35999999999999921, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
-      - {name: porosity_end, value: 0.4465037, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
+      - {name: porosity_end, value: 0.46100580000000002, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
       - {name: bonds_broken, value: 0, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
   - name: reduced
     commit: "53438d54f239"

@@ -27,13 +27,15 @@ std::string edited(std::string t, const std::string& from, const std::string& to
   return t.replace(pos, from.size(), to);
 }
 
-TEST(ScenarioBranch, LayoutNameOutputAndLaterStagesMayDiffer) {
+TEST(ScenarioBranch, LayoutNameOutputDecompositionAndLaterStagesMayDiffer) {
   // Block instead of flow style and another key order read the same.
   const std::string relaid = edited(edited(base, "contacts: [{materials: [rock, rock], kn: 1.0e5, friction: 0.5}]",
                                            "contacts:\n  - friction: 0.5\n    materials: [rock, rock]\n    kn: 1.0e5"),
                                     "name: a\n", "name: b\n");
   EXPECT_EQ(branch_difference(text(base), text(relaid), 2), "");
   EXPECT_EQ(branch_difference(text(base), text(base, {"output.directory=out/b", "stages.2.steps=900"}), 1), "");
+  // The decomposition shares the work out differently; the model is the same.
+  EXPECT_EQ(branch_difference(text(base), text(base + "decomposition: {cells_per_cutoff: 1}\n"), 2), "");
   EXPECT_EQ(branch_difference(text(base), text(edited(base, "    steps: 300\n", "    steps: 300\n  - {name: more, steps: 5}\n")), 2), "");
 }
 

@@ -214,6 +214,33 @@ TEST(ScenarioYaml, DefaultsForOptionalSections) {
   EXPECT_EQ(s.output.directory, "out");
 }
 
+TEST(ScenarioYaml, DecompositionKeys) {
+  const std::string head = "name: tiny\ndomain: {lo: [0,0,0], hi: [1,1,1]}\nmaterials: [{name: m, density: 1000}]\n"
+                           "stages: [{name: run, steps: 10}]\n";
+  const spec::Scenario defaults = parse_scenario(head, "tiny.yaml");
+  EXPECT_EQ(defaults.decomposition.cut_axes, (std::array<bool, 3>{true, true, true}));
+  EXPECT_EQ(defaults.decomposition.cells_per_cutoff, 2);
+  const spec::Scenario s =
+      parse_scenario(head + "decomposition: {cut_axes: [true, false, false], cells_per_cutoff: 1}\n", "tiny.yaml");
+  EXPECT_EQ(s.decomposition.cut_axes, (std::array<bool, 3>{true, false, false}));
+  EXPECT_EQ(s.decomposition.cells_per_cutoff, 1);
+  auto error_of = [&](const std::string& line) {
+    try {
+      parse_scenario(head + line, "tiny.yaml");
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 5) << e.what();
+      return std::string(e.key()) + ": " + e.what();
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("decomposition: {cut_axes: [false, false, false]}\n").find("at least one axis"), std::string::npos);
+  const std::string short_list = error_of("decomposition: {cut_axes: [true, true]}\n");
+  EXPECT_NE(short_list.find("decomposition.cut_axes"), std::string::npos) << short_list;
+  EXPECT_NE(short_list.find("3"), std::string::npos) << short_list;
+  EXPECT_NE(error_of("decomposition: {cells_per_cutoff: 8}\n").find("1 to 4"), std::string::npos);
+  EXPECT_NE(error_of("decomposition: {cells_per_cutoff: 0}\n").find("decomposition.cells_per_cutoff"), std::string::npos);
+}
+
 TEST(ScenarioYaml, LoadScenarioReadsFileAndNamesMissingOnes) {
   const auto dir = std::filesystem::temp_directory_path() / "ballast_scenario_yaml_test";
   std::filesystem::create_directories(dir);
