@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Per-cycle stress envelope, settlement and sleeper speed of a cyclic chamber run.
 
-usage: cycle_envelope.py RUN_DIR [--wall sleeper] [--area A] [--stage cyclic] [--cycles 1,10,100]
-                         [--frequency F]
+usage: cycle_envelope.py RUN_DIR [RUN_DIR...] [--wall sleeper] [--area A] [--stage cyclic]
+                         [--cycles 1,10,100] [--frequency F]
 
 Reads RUN_DIR/timeseries.csv (the wall's force, displacement and velocity columns) and
 RUN_DIR/measure.csv (`measure: test: cyclic`, the permanent settlement per cycle), whose cycle
@@ -12,6 +12,10 @@ first row, read as the measure does at each cycle's load minimum (phase n - 1/4)
 stress with a mean, a drift and three harmonics (as the cycle servo does) and prints the fitted
 peaks, the raw 2-98 % range, the fit's rms residual and the settlement; then a summary over the
 second half of the cycles, with the 95th-percentile sleeper speed.
+
+A run continued by restarts lives in several directories: give them in order, the one holding the
+stage's start first. Their rows join by step (a later piece's rows from after the last step so
+far), and the settlement comes from the sleeper's travel, so --frequency is needed.
 """
 import argparse
 import csv
@@ -36,20 +40,25 @@ def fit_peaks(phase, stress):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run_dir")
+    ap.add_argument("run_dir", nargs="+", help="the run, or its pieces in order")
     ap.add_argument("--wall", default="sleeper")
     ap.add_argument("--area", type=float, help="m^2 (default: the wall's stress column)")
     ap.add_argument("--stage", default="cyclic")
     ap.add_argument("--cycles", default="1,5,10,20,50,100,200,500,1000")
     ap.add_argument("--frequency", type=float, help="Hz; needed without measure.csv")
     args = ap.parse_args()
-    rows = [r for r in csv.DictReader(open(os.path.join(args.run_dir, "timeseries.csv"))) if r["stage"] == args.stage]
+    rows = []
+    for piece in args.run_dir:
+        last = int(rows[-1]["step"]) if rows else -1
+        rows += [r for r in csv.DictReader(open(os.path.join(piece, "timeseries.csv")))
+                 if r["stage"] == args.stage and int(r["step"]) > last]
+    name = " + ".join(args.run_dir)
     if len(rows) < 2:
-        raise SystemExit(f"{args.run_dir}/timeseries.csv: no rows in stage '{args.stage}'")
+        raise SystemExit(f"{name}: no rows in stage '{args.stage}' in timeseries.csv")
     t = np.array([float(r["time"]) for r in rows])
     dt_row = t[1] - t[0]
-    measure_csv = os.path.join(args.run_dir, "measure.csv")
-    if os.path.exists(measure_csv):
+    measure_csv = os.path.join(args.run_dir[0], "measure.csv")
+    if len(args.run_dir) == 1 and os.path.exists(measure_csv):
         settlement = {int(r["cycle"]): 1e3 * float(r["displacement"]) for r in csv.DictReader(open(measure_csv))}
         cycles = max(settlement)
         # The measure's cycles span the stage: its duration over their count is the period.
@@ -61,6 +70,8 @@ def main():
         # As the measure does: at the load minimum of cycle n, phase n - 1/4 (the first row there).
         at_minimum = np.floor((t - t[0] + dt_row) / period + 0.25 + 1e-9).astype(int)
         settlement = {int(n): 1e3 * (dz[0] - dz[np.flatnonzero(at_minimum == n)[0]]) for n in range(1, cycles + 1)}
+    elif len(args.run_dir) > 1:
+        raise SystemExit(f"{name}: a run in pieces needs --frequency (each piece's measure.csv starts at its restart)")
     else:
         raise SystemExit(f"{measure_csv}: not found (a run under way): give --frequency")
     # Compression positive: the spheres push the sleeper up (+z force), and the time series'
@@ -81,7 +92,7 @@ def main():
         out.append((n + 1, lo, hi, np.percentile(stress[m], 2), np.percentile(stress[m], 98), res,
                     settlement.get(n + 1, float("nan"))))
     shown = {int(c) for c in args.cycles.split(",")}
-    print(f"{args.run_dir}: {cycles} cycles, period {period:.6g} s")
+    print(f"{name}: {cycles} cycles, period {period:.6g} s")
     print("   N  fitted peaks (kPa)   raw 2-98 % (kPa)   fit rms (kPa)  settlement (mm)")
     for n, lo, hi, p2, p98, res, s in out:
         if n in shown or n == cycles:

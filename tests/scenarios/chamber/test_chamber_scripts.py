@@ -73,6 +73,49 @@ class CycleEnvelopeTest(unittest.TestCase):
                 self.assertIn("3 cycles, period 0.02 s", lines[0])
 
 
+    def test_a_run_in_pieces_reads_as_the_whole_run(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            tmp = pathlib.Path(tmp)
+            period, rows_per_cycle, cycles, area = 0.02, 100, 3, 0.05
+            header = ["step", "time", "stage", "sleeper_fz", "sleeper_dz", "sleeper_vz", "sleeper_stress"]
+
+            def row(k):
+                t = k * period / rows_per_cycle
+                kpa = float(waveform(np.array([t / period]))[0])
+                down = math.floor(k / rows_per_cycle + 0.25 + 1e-9)
+                return [k, t, "cyclic", kpa * 1e3 * area, -1e-3 * down, 0.1, -kpa * 1e3]
+
+            # The whole run, and the same run stopped at row 130 and restarted: the restart writes
+            # its first row again, and the first piece has a preparation stage before the cycles.
+            pieces = {"whole": [row(k) for k in range(1, cycles * rows_per_cycle + 1)],
+                      "a": [[0, 0.0, "prep", 0, 0, 0, 0]] + [row(k) for k in range(1, 131)],
+                      "b": [row(k) for k in range(130, cycles * rows_per_cycle + 1)]}
+            for name, rows in pieces.items():
+                (tmp / name).mkdir()
+                with open(tmp / name / "timeseries.csv", "w", newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(header)
+                    w.writerows(rows)
+
+            def table(dirs, extra):
+                out = io.StringIO()
+                argv = sys.argv
+                sys.argv = ["cycle_envelope.py"] + [str(tmp / d) for d in dirs] + ["--cycles", "1,2,3"] + extra
+                try:
+                    with contextlib.redirect_stdout(out):
+                        cycle_envelope.main()
+                finally:
+                    sys.argv = argv
+                return out.getvalue().splitlines()[1:]
+
+            whole = table(["whole"], ["--frequency", "50"])
+            self.assertEqual(table(["a", "b"], ["--frequency", "50"]), whole)
+            self.assertAlmostEqual(float(whole[3].split()[-1]), 3.0)  # N = 3: 3 mm
+            with self.assertRaises(SystemExit) as stop:
+                table(["a", "b"], [])
+            self.assertIn("needs --frequency", str(stop.exception))
+
+
 class BreaksByThirdTest(unittest.TestCase):
     def test_only_ballast_breaks_of_the_loading_count(self):
         with tempfile.TemporaryDirectory() as run:
