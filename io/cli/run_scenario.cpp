@@ -90,6 +90,7 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
     }
     observers.add(*probe);
   }
+  std::int64_t first_step = system.step;  // where this process took the run up
   if (req.restart.empty()) {
     runner.prepare();
     runner.run(observers);
@@ -111,6 +112,7 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
     const auto source_bodies = snapshot.parent_path().parent_path() / "bodies.csv";
     if (std::filesystem::exists(source_bodies))
       io::merge_body_records(system.body_records, io::read_body_table(source_bodies));
+    first_step = system.step;
     if (world.rank() == 0 && !req.quiet)
       std::printf("restart: from %s at step %lld, stage %zu ('%s') after %lld of its steps\n", req.restart.c_str(),
                   static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),
@@ -134,7 +136,8 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
   }
   // Communication per rank (collective), for the weak-scaling check and the summary.
   const auto& hs = halo.stats();
-  const double steps = std::max<double>(1.0, static_cast<double>(system.step));
+  // Per step this process ran: a restart's halo counted only those (not the snapshot's steps).
+  const double steps = std::max<double>(1.0, static_cast<double>(system.step - first_step));
   const double bytes = static_cast<double>(hs.ghost_bytes + hs.exchange_bytes) / steps;
   const double bytes_max = world.max(bytes);
   const double bytes_min = world.min(bytes);
