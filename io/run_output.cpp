@@ -174,6 +174,7 @@ void RunOutput::run_started(const System& system) {
   root_ = system.reducer().rank() == 0;
   run_start_ = last_progress_ = Clock::now();
   run_start_step_ = system.step;
+  run_start_rebuilds_ = system.rebuild_count();
   const SystemStats stats = system.stats();  // collective
   const auto spheres = stats.spheres;
   spheres_ = static_cast<double>(spheres);
@@ -326,7 +327,7 @@ void RunOutput::run_finished(const System& system) {
   std::printf("performance: %.0f spheres x %.0f steps in %.2f s = %.4g particle-steps/s on %d rank(s); %lld rebuilds; "
               "rank 0: %s\n",
               n, steps, elapsed, elapsed > 0.0 ? n * steps / elapsed : 0.0, system.reducer().size(),
-              static_cast<long long>(system.rebuild_count()),
+              static_cast<long long>(system.rebuild_count() - run_start_rebuilds_),
               system.timers.summary().c_str());
   if (system.lost_spheres() > 0)
     std::printf("lost: %lld spheres left the domain and were deleted, with %lld bonds (domain.delete_outside)\n",

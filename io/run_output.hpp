@@ -95,6 +95,7 @@ class RunOutput final : public RunObserver {
   std::FILE* porosity_log_ = nullptr;  ///< porosity.csv: one row per stage end (rank 0)
   Clock::time_point run_start_, stage_start_, last_progress_;
   std::int64_t run_start_step_ = 0;
+  std::int64_t run_start_rebuilds_ = 0;  // a restart's count includes the original run's
   double spheres_ = 0.0;  ///< global sphere count, for rates
   std::int64_t stage_start_step_ = 0;
   double stage_start_fraction_ = 0.0;  ///< the stage's fraction done when this process took it up

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -61,22 +62,27 @@ TEST(ChamberTiny, SettlesPushesAndCycles) {
     EXPECT_GT(p, 0.3);
     EXPECT_LT(p, 0.75);
   }
-  // Monotonic push: the sleeper moves down into the pile and carries load: the mean pressure over
-  // the second half of the push is several times the 2 kPa seating servo (measured 11.3 kPa with
-  // the viscous-damping preparation), and the pressure at the end is well above it. In a box two dozen stones big, pushed fast, the pressure chatters about a level
-  // rather than rising with settlement (instantaneous values run from 0 to 40 kPa), so neither a
-  // rise nor a slope is asserted.
+  // Monotonic push: the sleeper moves down into the pile and carries load. In a box two dozen
+  // stones big, pushed fast, the pressure chatters about a level rather than rising with
+  // settlement, and that level is chaotic: over seven partitions of one 2-rank run, where only
+  // the order of the force sums differs, the push stress ran from 3.4 to 14.4 kPa and the peak
+  // from 31 to 98 kPa (scenarios/chamber/README.md, "Regression suite"). So the bounds sit below
+  // that spread: the second half of the push carries more than the 2 kPa seating servo (measured
+  // 4.5 kPa on 1 rank in 2026-12), and the peak is several times it (57 kPa). A sleeper that
+  // lost the stones reads ~0 on both.
   std::vector<Recorder::Row> mono;
   for (const auto& r : rec.rows)
     if (r.stage == "monotonic") mono.push_back(r);
   ASSERT_GE(mono.size(), 10u);
   EXPECT_GT(mono.back().settlement, mono.front().settlement + 1e-3);
   double late = 0.0;
+  double peak = 0.0;
   const std::size_t half = mono.size() / 2;
   for (std::size_t k = half; k < mono.size(); ++k) late += mono[k].pressure / static_cast<double>(mono.size() - half);
+  for (const auto& r : mono) peak = std::max(peak, r.pressure);
   const double seating = 2.0e3;  // ci_tiny.yaml, stage seat
-  EXPECT_GT(late, 4.0 * seating);
-  EXPECT_GT(mono.back().pressure, seating + 5.0e3);
+  EXPECT_GT(late, seating);
+  EXPECT_GT(peak, 5.0 * seating);
   // Cycles ran, and breakages only accumulate.
   bool cycled = false;
   for (std::size_t k = 1; k < rec.rows.size(); ++k) {

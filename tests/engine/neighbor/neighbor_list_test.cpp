@@ -69,5 +69,67 @@ TEST_P(NeighborListTest, MatchesBruteForcePolydisperse) {
 
 INSTANTIATE_TEST_SUITE_P(OpenAndPeriodic, NeighborListTest, ::testing::Bool());
 
+// Geocell-sized spheres (r = 1 mm) among ballast-sized ones (4-25 mm), as in the chamber: five
+// size classes, pairs of every class combination, across periodic images (where the ghost of a
+// small sphere must find an owned large one of lower ID).
+class NeighborListClassesTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(NeighborListClassesTest, MatchesBruteForceAcrossSizeClasses) {
+  const bool periodic = GetParam();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Particles p;
+  Domain d;
+  d.lo = Vec3(0, 0, 0);
+  d.hi = Vec3(0.2, 0.16, 0.12);
+  d.periodic = {periodic, periodic, false};
+  for (int k = 0; k < 300; ++k) {
+    const Vec3 x(0.2 * u(rng), 0.16 * u(rng), 0.12 * u(rng));
+    // IDs shuffled against size, so that either sphere of a mixed pair may hold the lower ID.
+    const ParticleId id = static_cast<ParticleId>(7919 * k % 3001);
+    if (k % 3 == 0) {
+      p.add(id, x, 0.004 + 0.021 * u(rng), 1.0, 0);
+    } else {
+      p.add(id, x, 0.001, 1.0, 0);
+    }
+  }
+  const double skin = 0.001;
+  SerialHalo halo;
+  ContactHistory history(3), wall_history(3);
+  BondStore bonds;
+  OwnedState owned{history, wall_history, bonds, {}};
+  halo.exchange(p, d, 2 * 0.025 + skin, owned);
+  if (periodic) {
+    EXPECT_GT(p.n_ghost, 0u);
+  }
+  NeighborList list;
+  list.build(p, skin);
+  EXPECT_GE(list.class_count(), 4u);
+  const PairSet expected = brute_force(p, d, skin);
+  std::size_t small_large = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    for (std::size_t j = 0; j < p.n_owned; ++j)
+      if (p.radius[i] == 0.001 && p.radius[j] > 0.001 &&
+          expected.count({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])}))
+        ++small_large;
+  EXPECT_GT(small_large, 50u);
+  EXPECT_EQ(from_list(p, list), expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(OpenAndPeriodic, NeighborListClassesTest, ::testing::Bool());
+
+// With one size class the list is the plain cell search: partners in cell order, each owner's
+// pairs contiguous and every pair once.
+TEST(NeighborListClasses, NarrowRadiiMakeOneClass) {
+  Particles p;
+  for (int k = 0; k < 64; ++k)
+    p.add(k, Vec3(0.01 * (k % 4), 0.01 * ((k / 4) % 4), 0.01 * (k / 16)), 0.0051 + 0.0001 * (k % 3), 1.0, 0);
+  NeighborList list;
+  list.build(p, 0.0005);
+  EXPECT_EQ(list.class_count(), 1u);
+  // Each sphere of a 4 x 4 x 4 grid at 10 mm touches its 6 face neighbours within the cutoff.
+  EXPECT_EQ(list.pair_count(), 3u * 4 * 4 * 3);
+}
+
 }  // namespace
 }  // namespace ballast
