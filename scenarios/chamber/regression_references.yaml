@@ -16,16 +16,16 @@ cases:
       - {name: porosity_end, value: 0.46100580000000002, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
       - {name: bonds_broken, value: 0, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
   - name: reduced
-    commit: "53438d54f239"
-    date: "2026-12-12T23:43:40Z"
+    commit: "eedf89db7356"
+    date: "2026-12-13T12:27:05Z"
     ranks: 2
     scenario_hash: "9ec1fa8743578a29"
     metrics:
-      - {name: porosity_poured, value: 0.42533335999999999, definition: "porosity.csv porosity_mean stage pour at last scale 1"}
-      - {name: porosity_settled, value: 0.42508211000000001, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
-      - {name: sleeper_seated_mm, value: 118.9049433, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
-      - {name: push_kpa, value: 7.1553801759302322, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
-      - {name: push_end_kpa, value: 17.527733059999999, definition: "timeseries.csv sleeper_stress stage monotonic at last scale -0.001"}
-      - {name: cyclic_mm, value: 1.9605731000000015, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
-      - {name: porosity_end, value: 0.42356174000000002, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
+      - {name: porosity_poured, value: 0.42493721000000001, definition: "porosity.csv porosity_mean stage pour at last scale 1"}
+      - {name: porosity_settled, value: 0.42590521999999997, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
+      - {name: sleeper_seated_mm, value: 121.1020406, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
+      - {name: push_kpa, value: 46.941591213953501, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
+      - {name: push_end_kpa, value: 71.263777279999999, definition: "timeseries.csv sleeper_stress stage monotonic at last scale -0.001"}
+      - {name: cyclic_mm, value: 0.39842249999999524, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
+      - {name: porosity_end, value: 0.42289491000000001, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
       - {name: bonds_broken, value: 0, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
