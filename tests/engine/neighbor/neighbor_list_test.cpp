@@ -38,6 +38,24 @@ PairSet from_list(const Particles& p, const NeighborList& list) {
   return out;
 }
 
+// A box from the origin to `hi`, periodic in x and y or closed.
+Domain box(const Vec3& hi, bool periodic) {
+  Domain d;
+  d.lo = Vec3(0, 0, 0);
+  d.hi = hi;
+  d.periodic = {periodic, periodic, false};
+  return d;
+}
+
+// Periodic images within `cutoff` as ghosts, as a run's exchange makes them.
+void add_ghosts(Particles& p, const Domain& d, double cutoff) {
+  SerialHalo halo;
+  ContactHistory history(3), wall_history(3);
+  BondStore bonds;
+  OwnedState owned{history, wall_history, bonds, {}};
+  halo.exchange(p, d, cutoff, owned);
+}
+
 class NeighborListTest : public ::testing::TestWithParam<bool> {};
 
 TEST_P(NeighborListTest, MatchesBruteForcePolydisperse) {
@@ -45,18 +63,11 @@ TEST_P(NeighborListTest, MatchesBruteForcePolydisperse) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Particles p;
-  Domain d;
-  d.lo = Vec3(0, 0, 0);
-  d.hi = Vec3(10, 8, 6);
-  d.periodic = {periodic, periodic, false};
+  const Domain d = box(Vec3(10, 8, 6), periodic);
   for (int k = 0; k < 600; ++k)
     p.add(1000 - k, Vec3(10 * u(rng), 8 * u(rng), 6 * u(rng)), 0.1 + 0.4 * u(rng), 1.0, 0);
   const double skin = 0.15;
-  SerialHalo halo;
-  ContactHistory history(3), wall_history(3);
-  BondStore bonds;
-  OwnedState owned{history, wall_history, bonds, {}};
-  halo.exchange(p, d, 2 * 0.5 + skin, owned);
+  add_ghosts(p, d, 2 * 0.5 + skin);
   if (periodic) {
     EXPECT_GT(p.n_ghost, 0u);
   }
@@ -69,7 +80,7 @@ TEST_P(NeighborListTest, MatchesBruteForcePolydisperse) {
 
 INSTANTIATE_TEST_SUITE_P(OpenAndPeriodic, NeighborListTest, ::testing::Bool());
 
-// Geocell-sized spheres (r = 1 mm) among ballast-sized ones (4-25 mm), as in the chamber: five
+// Geocell-sized spheres (r = 1 mm) among ballast-sized ones (4-25 mm), as in the chamber: four
 // size classes, pairs of every class combination, across periodic images (where the ghost of a
 // small sphere must find an owned large one of lower ID).
 class NeighborListClassesTest : public ::testing::TestWithParam<bool> {};
@@ -79,10 +90,7 @@ TEST_P(NeighborListClassesTest, MatchesBruteForceAcrossSizeClasses) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Particles p;
-  Domain d;
-  d.lo = Vec3(0, 0, 0);
-  d.hi = Vec3(0.2, 0.16, 0.12);
-  d.periodic = {periodic, periodic, false};
+  const Domain d = box(Vec3(0.2, 0.16, 0.12), periodic);
   for (int k = 0; k < 300; ++k) {
     const Vec3 x(0.2 * u(rng), 0.16 * u(rng), 0.12 * u(rng));
     // IDs shuffled against size, so that either sphere of a mixed pair may hold the lower ID.
@@ -94,11 +102,7 @@ TEST_P(NeighborListClassesTest, MatchesBruteForceAcrossSizeClasses) {
     }
   }
   const double skin = 0.001;
-  SerialHalo halo;
-  ContactHistory history(3), wall_history(3);
-  BondStore bonds;
-  OwnedState owned{history, wall_history, bonds, {}};
-  halo.exchange(p, d, 2 * 0.025 + skin, owned);
+  add_ghosts(p, d, 2 * 0.025 + skin);
   if (periodic) {
     EXPECT_GT(p.n_ghost, 0u);
   }
