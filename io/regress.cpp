@@ -154,7 +154,7 @@ void write_atomically(const fs::path& file, const std::string& text) {
 void write_reports(const fs::path& dir, const RegressSuite& suite, const References& refs,
                    const std::vector<const RegressCase*>& cases, const RegressOutcome& outcome, int ranks) {
   std::ostringstream csv;
-  csv << "case,metric,value,reference,difference,tolerance,result,note\n";
+  csv << "case,metric,value,reference,difference,tolerance,result,note,seed_values\n";
   for (const auto& r : outcome.metrics) {
     const bool ref = r.reference.has_value();
     std::string note = r.note;
@@ -162,7 +162,9 @@ void write_reports(const fs::path& dir, const RegressSuite& suite, const Referen
       if (ch == ',' || ch == '\n') ch = ';';
     csv << r.case_name << "," << r.metric << "," << exact_number_text(r.value) << "," << (ref ? exact_number_text(*r.reference) : "") << ","
         << (ref ? exact_number_text(r.value - *r.reference) : "") << "," << (ref ? exact_number_text(r.tolerance.allowed(*r.reference)) : "")
-        << "," << (r.pass ? "pass" : "FAIL") << "," << note << "\n";
+        << "," << (r.pass ? "pass" : "FAIL") << "," << note << ",";
+    for (std::size_t k = 0; k < r.seed_values.size(); ++k) csv << (k ? ";" : "") << exact_number_text(r.seed_values[k]);
+    csv << "\n";
   }
   write_atomically(dir / "regress.csv", csv.str());
 
@@ -178,6 +180,26 @@ void write_reports(const fs::path& dir, const RegressSuite& suite, const Referen
   }
   md << "\nPass when |value - reference| <= tolerance = max(absolute, relative |reference|).\n\n```\n"
      << format_outcome_table(outcome.metrics) << "```\n";
+  for (const RegressCase* c : cases) {
+    if (c->seeds.empty()) continue;
+    md << "\nCase `" << c->name << "`: each value is the mean over seeds";
+    for (const auto seed : c->seeds) md << " " << seed;
+    md << ". Per seed:\n\n| metric |";
+    for (const auto seed : c->seeds) md << " " << seed << " |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < c->seeds.size(); ++k) md << "---|";
+    md << "\n";
+    for (const auto& r : outcome.metrics) {
+      if (r.case_name != c->name) continue;
+      md << "| " << r.metric << " |";
+      for (const double v : r.seed_values) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6g", v);
+        md << " " << buf << " |";
+      }
+      md << "\n";
+    }
+  }
   write_atomically(dir / "regress.md", md.str());
 }
 
@@ -209,19 +231,46 @@ RegressOutcome run_regress(const RegressSuite& suite, const RegressSettings& set
                   run_dir.c_str());
       std::fflush(stdout);
     }
-    spec::Scenario sc = parse_scenario(c->scenario_text, c->scenario_file, c->overrides);
-    resolve_file_sources(sc);
+    // One run per seed (or one with the scenario's seed); each metric is then the mean of the runs.
+    const std::vector<std::int64_t> seeds = c->seeds.empty() ? std::vector<std::int64_t>{-1} : c->seeds;
+    std::vector<std::vector<MetricOutcome>> runs;
     const auto t0 = std::chrono::steady_clock::now();
-    if (!run(sc, run_dir.string())) {
-      outcome.stopped = true;
-      break;
+    for (const std::int64_t seed : seeds) {
+      std::vector<std::string> overrides = c->overrides;
+      fs::path seed_dir = run_dir;
+      if (seed >= 0) {
+        overrides.push_back("seed=" + std::to_string(seed));
+        seed_dir /= "seed_" + std::to_string(seed);
+      }
+      spec::Scenario sc = parse_scenario(c->scenario_text, c->scenario_file, overrides);
+      resolve_file_sources(sc);
+      if (!run(sc, seed_dir.string())) {
+        outcome.stopped = true;
+        break;
+      }
+      std::vector<MetricOutcome> rows;
+      if (root) extract_case(*c, seed_dir, rows);
+      else
+        for (const auto& m : c->metrics) rows.push_back({c->name, m.name, 0.0, {}, m.tolerance, false, {}, {}});
+      share(world, rows, 0);
+      runs.push_back(std::move(rows));
     }
+    if (outcome.stopped) break;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::size_t from = outcome.metrics.size();
-    if (root) extract_case(*c, run_dir, outcome.metrics);
-    else
-      for (const auto& m : c->metrics) outcome.metrics.push_back({c->name, m.name, 0.0, {}, m.tolerance, false, {}});
-    share(world, outcome.metrics, from);
+    for (std::size_t k = 0; k < c->metrics.size(); ++k) {
+      MetricOutcome r = runs.front()[k];
+      if (!c->seeds.empty()) {
+        double sum = 0.0;
+        for (const auto& rows : runs) {
+          sum += rows[k].value;
+          r.seed_values.push_back(rows[k].value);
+          if (r.note.empty()) r.note = rows[k].note;
+        }
+        r.value = sum / static_cast<double>(runs.size());
+      }
+      outcome.metrics.push_back(r);
+    }
     const CaseReference* rc = old_refs.find(c->name);
     for (std::size_t k = from; k < outcome.metrics.size(); ++k) {
       MetricOutcome& r = outcome.metrics[k];

@@ -56,6 +56,9 @@ struct RegressCase {
   std::string scenario_file;  ///< resolved against the suite file's folder
   std::string scenario_text;  ///< read once
   std::vector<std::string> overrides;
+  /// Run once per seed (`seed` overridden) and compare each metric's mean over the runs; empty:
+  /// one run with the scenario's own seed. A chaotic pile's single run decides nothing.
+  std::vector<std::int64_t> seeds;
   std::vector<RegressMetric> metrics;
   std::string scenario_hash;  ///< 16 hex digits over the scenario, the files it reads and the overrides
 };
@@ -114,6 +117,7 @@ struct MetricOutcome {
   Tolerance tolerance;
   bool pass = false;
   std::string note;  ///< why it failed, when not by the numbers (or "updated")
+  std::vector<double> seed_values;  ///< each seed's value, when `value` is their mean
 };
 
 /// Where regress writes and what it does.

@@ -128,13 +128,14 @@ std::string scenario_hash(const RegressCase& c, const spec::Scenario& sc) {
     h = fnv1a("\n@file\n" + content.str(), h);
   }
   for (const auto& o : c.overrides) h = fnv1a("\n--set " + o, h);
+  for (const auto seed : c.seeds) h = fnv1a("\n--seed " + std::to_string(seed), h);
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
 
 RegressCase read_case(const MapReader& m) {
-  m.allow({"name", "scenario", "set", "metrics"}, "a regression case");
+  m.allow({"name", "scenario", "set", "seeds", "metrics"}, "a regression case");
   RegressCase c;
   c.name = m.string("name");
   check_name(m, c.name);
@@ -153,6 +154,16 @@ RegressCase read_case(const MapReader& m) {
       c.overrides.push_back(yaml::read_string(m.ctx(), list[i], element_path(path, i)));
       nodes.push_back(list[i]);
       paths.push_back(element_path(path, i));
+    }
+  }
+  if (m.has("seeds")) {
+    const std::string path = m.path("seeds");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("seeds"), path, 1);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::int64_t seed = yaml::read_integer(m.ctx(), list[i], element_path(path, i), 0);
+      if (std::find(c.seeds.begin(), c.seeds.end(), seed) != c.seeds.end())
+        m.ctx().fail(list[i], element_path(path, i), "seed " + std::to_string(seed) + " is listed twice");
+      c.seeds.push_back(seed);
     }
   }
   const spec::Scenario sc = check_scenario(c, m, nodes, paths);

@@ -111,23 +111,54 @@ struct BondResult {
 };
 
 /// Keeps a vector in the plane normal to n with its magnitude (the plane rotates each step).
+/// A step turns the plane by a tiny angle, so the rescale 1 / sqrt(1 - x), x = (v.n)^2 / |v|^2,
+/// is taken from its series (error below 1e-16 for x < 1e-5); larger turns use the square root.
+/// The series keeps the root and a division off the bond update's critical path.
 inline void rotate_into_plane(Vec3& v, const Vec3& n) {
   const double old2 = v.squaredNorm();
   if (old2 == 0.0) return;
-  v -= v.dot(n) * n;
+  const double along = v.dot(n);
+  v -= along * n;
+  const double x = along * along / old2;
+  if (x < 1e-5) {
+    v *= 1.0 + x * (0.5 + x * (0.375 + x * 0.3125));
+    return;
+  }
   const double new2 = v.squaredNorm();
   if (new2 > 0.0) v *= std::sqrt(old2 / new2);
 }
 
+/// Whether a bond in state st fails (tension before shear), decided without square roots:
+///   tension  fn/A + beta |Mb| rbar / I >= sigma_c,
+///   shear    |Fs|/A + beta |Mt| rbar / J >= c - (fn/A) tan(phi),
+/// each as "the room left for the norm term is gone, or the squared norm term fills it".
+[[gnu::always_inline]] inline BondFailure parallel_bond_failure(const BondSection& s, const BondState& st) {
+  const double normal_stress = st.fn * s.inv_area;
+  const double tension_room = s.sigma_c - normal_stress;
+  const double bending = s.beta * s.r_over_inertia;
+  if (tension_room <= 0.0 || bending * bending * st.mb.squaredNorm() >= tension_room * tension_room)
+    return BondFailure::tension;
+  const double shear_room = s.cohesion - normal_stress * s.tan_phi - s.beta * std::abs(st.mt) * s.r_over_polar;
+  if (shear_room <= 0.0 || st.fs.squaredNorm() * (s.inv_area * s.inv_area) >= shear_room * shear_room)
+    return BondFailure::shear;
+  return BondFailure::none;
+}
+
+/// The peak normal and shear stresses on the bond's periphery, Pa (sigma, tau of the criteria).
+inline void parallel_bond_stresses(const BondSection& s, const BondState& st, double& sigma, double& tau) {
+  sigma = st.fn * s.inv_area + s.beta * st.mb.norm() * s.r_over_inertia;
+  tau = st.fs.norm() * s.inv_area + s.beta * std::abs(st.mt) * s.r_over_polar;
+}
+
 /// Advances the bond by one step from the relative velocity at the contact point `v_rel` and
-/// relative angular velocity `w_rel` (both of j minus i), then checks strength:
-///   sigma = fn/A + beta |Mb| rbar / I,  tau = |Fs|/A + beta |Mt| rbar / J,
-/// tension failure if sigma >= sigma_c, else shear failure if tau >= c - (fn/A) tan(phi).
-/// `normal(fn, vn, dt, st)` returns the new normal force (the linear bond: fn + kbar A vn dt).
+/// relative angular velocity `w_rel` (both of j minus i), then checks strength
+/// (parallel_bond_failure). `normal(fn, vn, dt, st)` returns the new normal force (the linear
+/// bond: fn + kbar A vn dt). sigma and tau are filled when `stresses` is set or the bond fails.
 template <class NormalUpdate>
 [[gnu::always_inline]] inline BondResult evaluate_parallel_bond_with(const BondSection& s, const Vec3& n,
                                                                      const Vec3& v_rel, const Vec3& w_rel, double dt,
-                                                                     BondState& st, NormalUpdate&& normal) {
+                                                                     BondState& st, NormalUpdate&& normal,
+                                                                     bool stresses = true) {
   rotate_into_plane(st.fs, n);
   rotate_into_plane(st.mb, n);
 
@@ -144,23 +175,17 @@ template <class NormalUpdate>
   BondResult out;
   out.force = -st.fn * n + st.fs;
   out.moment = st.mt * n + st.mb;
-  const double normal_stress = st.fn * s.inv_area;
-  out.sigma = normal_stress + s.beta * st.mb.norm() * s.r_over_inertia;
-  out.tau = st.fs.norm() * s.inv_area + s.beta * std::abs(st.mt) * s.r_over_polar;
-  if (out.sigma >= s.sigma_c) {
-    out.failure = BondFailure::tension;
-  } else if (out.tau >= s.cohesion - normal_stress * s.tan_phi) {
-    out.failure = BondFailure::shear;
-  }
+  out.failure = parallel_bond_failure(s, st);
+  if (stresses || out.failure != BondFailure::none) parallel_bond_stresses(s, st, out.sigma, out.tau);
   return out;
 }
 
 /// The linear parallel bond: evaluate_parallel_bond_with() with the linear normal increment.
 [[gnu::always_inline]] inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n,
                                                                 const Vec3& v_rel, const Vec3& w_rel,
-                                                                double dt, BondState& st) {
+                                                                double dt, BondState& st, bool stresses = true) {
   const auto linear = [&s](double fn, double vn, double h, BondState&) { return fn + s.kn_area * vn * h; };
-  return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, linear);
+  return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, linear, stresses);
 }
 
 /// Strain energy stored in a bond, J.

@@ -636,16 +636,33 @@ void System::compute_bonds(double dt) {
   const bool nonlinear = std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(),
                                      [](const ParallelBondLaw& l) { return NonlinearBondParams::of(l).on(); });
   breaks_before_ = bonds.breaks.size();
+  // Bond k is evaluated here if it acts (intact, or broken with an incremental-contact overlap
+  // to cancel), both spheres are known, and this rank owns the lower ID.
+  const auto evaluated = [&](std::size_t k) {
+    if (bonds.ia[k] < 0 || bonds.ib[k] < 0) return false;  // a broken pair that drifted apart
+    if (static_cast<std::size_t>(bonds.ia[k]) >= p.n_owned) return false;
+    return !bonds.broken[k] || bonds.section[k].overlap0 > 0.0;
+  };
+  // Pass 1, the bond axes: one root and one division per bond, independent of one another, so
+  // the core overlaps many bonds; in one loop they would head every bond's long chain.
+  bond_axis_.resize(bonds.size());
   for (std::size_t k = 0; k < bonds.size(); ++k) {
-    const double overlap0 = bonds.section[k].overlap0;
-    if (bonds.broken[k] && overlap0 <= 0.0) continue;
-    if (bonds.ia[k] < 0 || bonds.ib[k] < 0) continue;  // a broken pair that drifted apart
+    if (!evaluated(k)) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
     const auto j = static_cast<std::size_t>(bonds.ib[k]);
-    if (i >= p.n_owned) continue;  // evaluated by the rank that owns the lower ID
     const Vec3 d = domain.minimum_image(p.x[j] - p.x[i]);
     const double r = d.norm();
-    const Vec3 nrm = d / r;
+    bond_axis_[k] = BondAxis{d / r, r};
+  }
+  // Pass 2, the bonds themselves.
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    if (!evaluated(k)) continue;
+    const auto i = static_cast<std::size_t>(bonds.ia[k]);
+    const auto j = static_cast<std::size_t>(bonds.ib[k]);
+    const double overlap0 = bonds.section[k].overlap0;
+    const Vec3 nrm = bond_axis_[k].n;
+    const double r = bond_axis_[k].r;
+    const Vec3 d = r * nrm;
     const double gap = r - p.radius[i] - p.radius[j];
     if (overlap0 > 0.0 && gap < 0.0) {
       // Incremental contact: cancel the contact force of the overlap the pair had when bonded.
@@ -659,7 +676,7 @@ void System::compute_bonds(double dt) {
     const Vec3 v_rel = (p.v[j] + p.w[j].cross(arm_j)) - (p.v[i] + p.w[i].cross(arm_i));
     const Vec3 w_rel = p.w[j] - p.w[i];
     const BondResult res = nonlinear ? evaluate_bond_law(k, nrm, v_rel, w_rel, dt)
-                                     : evaluate_parallel_bond(bonds.section[k], nrm, v_rel, w_rel, dt, bonds.state[k]);
+                                     : evaluate_parallel_bond(bonds.section[k], nrm, v_rel, w_rel, dt, bonds.state[k], corrosion);
     if (res.failure != BondFailure::none) {
       BreakEvent e;
       e.time = time + dt;

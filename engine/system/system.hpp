@@ -290,6 +290,12 @@ class System {
   std::vector<double> pair_fn_;
   std::size_t breaks_before_ = 0;     ///< bonds.breaks.size() when this step's bonds began
   double breaks_counted_by_walls_ = -1.0;  ///< this step's global break count, from the wall sum
+  /// Unit axis (i to j) and centre distance of each bond this step, scratch of compute_bonds().
+  struct BondAxis {
+    Vec3 n = Vec3::Zero();
+    double r = 0.0;
+  };
+  std::vector<BondAxis> bond_axis_;
   std::vector<BodyId> broken_bodies_;  ///< scratch of record_break_loads()
   std::vector<double> body_loads_;     ///< scratch of record_break_loads()
   int effect_width_ = 0;            ///< ContactEffects::history_size when an effect is on, else 0

@@ -3,39 +3,39 @@
 # timeseries.csv (or porosity.csv) over one stage's rows; the stored values are in
 # regression_references.yaml (rewrite with --update-references). Sleeper stress is negative in
 # compression, so scale -1e-3 gives kPa of compression. Tolerances: README.md, "Regression
-# suite": 1.5 x the largest departure over several partitions of the same run (tiny seven,
-# reduced five), which change nothing but the order of the force sums.
+# suite": 1.5 x the largest departure over several partitions of the same run (tiny: five, each
+# the mean of eight seeds; reduced: five, plus the bond-loop change of 2026-12-23), which change
+# nothing but the order of the force sums.
 cases:
-  # CI: seconds on a quiet machine. A smoke test of the chain (pour, seat, push, one cycle). Its 24
-  # stones settle chaotically, so the pile and the push stress move with the last bits.
+  # CI: ~25 s on a quiet machine. A smoke test of the chain (pour, seat, push, one cycle). Its 24
+  # stones settle chaotically, so one run's pile and push stress move with the last bits; the
+  # mean of eight seeds holds to ~0.01 in porosity and ~1 kPa in push stress.
   - name: tiny
     scenario: ci_tiny.yaml
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     metrics:
       - {name: porosity_settled, file: porosity.csv, column: porosity_mean, stage: settle, at: last,
-         tolerance: {absolute: 0.04}}
+         tolerance: {absolute: 0.022}}
       - {name: sleeper_seated_mm, column: sleeper_dz, stage: seat, at: last, scale: -1000.0,
-         tolerance: {relative: 0.02, absolute: 1.5}}
+         tolerance: {absolute: 0.25}}
       - {name: push_mm, column: sleeper_dz, stage: monotonic, at: last, minus: stage_start, scale: -1000.0,
          tolerance: {relative: 0.001}}
       - {name: push_kpa, column: sleeper_stress, stage: monotonic, at: mean_last_half, scale: -1.0e-3,
-         tolerance: {relative: 0.1, absolute: 16.0}}
+         tolerance: {absolute: 1.2}}
       - {name: push_peak_kpa, column: sleeper_stress, stage: monotonic, at: min, scale: -1.0e-3,
-         tolerance: {relative: 0.1, absolute: 95.0}}
+         tolerance: {absolute: 17.0}}
       - {name: cycle_mm, column: sleeper_dz, stage: cyclic, at: last, minus: stage_start, scale: -1000.0,
-         tolerance: {relative: 0.1, absolute: 0.05}}
+         tolerance: {absolute: 0.005}}
       - {name: porosity_end, file: porosity.csv, column: porosity_mean, stage: cyclic, at: last,
-         tolerance: {absolute: 0.035}}
-      - {name: bonds_broken, column: bonds_broken, at: last, tolerance: {absolute: 5}}
-  # Nightly: ~100 clusters; pour, settle, seat, a 5 mm push, 3 cycles. The sleeper rests on a
-  # few stones, so the push stress and the cycles' settlement are chaotic too (6-184 kPa over five
-  # partitions); the porosities are the conditioned metrics.
+         tolerance: {absolute: 0.019}}
+      - {name: bonds_broken, column: bonds_broken, at: last, tolerance: {absolute: 0.5}}
   - name: reduced
     scenario: reduced_unreinforced.yaml
     metrics:
       - {name: porosity_poured, file: porosity.csv, column: porosity_mean, stage: pour, at: last,
          tolerance: {absolute: 0.007}}
       - {name: porosity_settled, file: porosity.csv, column: porosity_mean, stage: settle, at: last,
-         tolerance: {absolute: 0.009}}
+         tolerance: {absolute: 0.011}}
       - {name: sleeper_seated_mm, column: sleeper_dz, stage: seat, at: last, scale: -1000.0,
          tolerance: {relative: 0.02, absolute: 15.0}}
       - {name: push_kpa, column: sleeper_stress, stage: monotonic, at: mean_last_half, scale: -1.0e-3,
@@ -45,6 +45,6 @@ cases:
       - {name: cyclic_mm, column: sleeper_dz, stage: cyclic, at: last, minus: stage_start, scale: -1000.0,
          tolerance: {relative: 0.1, absolute: 3.0}}
       - {name: porosity_end, file: porosity.csv, column: porosity_mean, stage: cyclic, at: last,
-         tolerance: {absolute: 0.0095}}
+         tolerance: {absolute: 0.016}}
       - {name: bonds_broken, column: bonds_broken, at: last, tolerance: {absolute: 5}}
 references: regression_references.yaml

@@ -2,19 +2,19 @@
 # Each value has 17 significant digits; commit, date and ranks say where it was made.
 cases:
   - name: tiny
-    commit: "2c358ba0b82d-dirty"
-    date: "2026-12-13T09:31:35Z"
+    commit: "47aa1216e99e-dirty"
+    date: "2026-12-23T16:02:28Z"
     ranks: 2
-    scenario_hash: "d894edb0d062047c"
+    scenario_hash: "61588e61b3fa9acc"
     metrics:
-      - {name: porosity_settled, value: 0.47370561, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
-      - {name: sleeper_seated_mm, value: 39.071637840000001, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
-      - {name: push_mm, value: 12.000000000000004, definition: "timeseries.csv sleeper_dz stage monotonic at last minus stage_start scale -1000"}
-      - {name: push_kpa, value: 3.8532363718368297, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
-      - {name: push_peak_kpa, value: 35.513394150000003, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
-      - {name: cycle_mm, value: 0.35999999999999921, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
-      - {name: porosity_end, value: 0.46100580000000002, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
-      - {name: bonds_broken, value: 0, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
+      - {name: porosity_settled, value: 0.51296028500000002, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
+      - {name: sleeper_seated_mm, value: 41.560338816250002, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
+      - {name: push_mm, value: 12, definition: "timeseries.csv sleeper_dz stage monotonic at last minus stage_start scale -1000"}
+      - {name: push_kpa, value: 4.2949401109479579, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
+      - {name: push_peak_kpa, value: 39.766150793125, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
+      - {name: cycle_mm, value: 0.35729192125000075, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
+      - {name: porosity_end, value: 0.50987642, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
+      - {name: bonds_broken, value: 1.125, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
   - name: reduced
     commit: "eedf89db7356"
     date: "2026-12-13T12:27:05Z"

@@ -328,6 +328,51 @@ TEST_F(Regress, ReferencesAreWrittenOnlyOnRequestAndCompared) {
   EXPECT_DOUBLE_EQ(after.find("other")->find("bonds_broken")->value, 5.0);
 }
 
+// A case with seeds runs once per seed, each into its own folder with `seed` overridden, and
+// compares the mean of the runs. The stand-in scales the stresses by the seed (1, 2, 6): the
+// mean peak is (1 + 2 + 6) / 3 = 3 times one run's 40 kPa.
+TEST_F(Regress, SeedsRunOnceEachAndCompareTheirMean) {
+  const std::string seeded = [] {
+    std::string text = suite_text;
+    text.replace(text.find("    set: [\"stages.push.steps=20\"]\n"), 0, "    seeds: [1, 2, 6]\n");
+    return text;
+  }();
+  const RegressSuite suite = parse_regress_suite(seeded, suite_file());
+  ASSERT_EQ(suite.cases[0].seeds, (std::vector<std::int64_t>{1, 2, 6}));
+  EXPECT_NE(suite.cases[0].scenario_hash, this->suite().cases[0].scenario_hash);
+  std::vector<std::int64_t> seen;
+  const RegressRunner base = runner(1.0);
+  const RegressRunner by_seed = [&](const spec::Scenario& sc, const std::string& run_dir) {
+    if (run_dir.find("small") == std::string::npos) return base(sc, run_dir);
+    seen.push_back(static_cast<std::int64_t>(sc.seed));
+    EXPECT_EQ(fs::path(run_dir).filename().string(), "seed_" + std::to_string(sc.seed));
+    return runner(static_cast<double>(sc.seed))(sc, run_dir);
+  };
+  RegressSettings update = settings("make");
+  update.update_references = true;
+  update.only = {"small"};
+  const RegressOutcome made = run_regress(suite, update, Reducer{}, by_seed);
+  EXPECT_EQ(seen, (std::vector<std::int64_t>{1, 2, 6}));
+  const MetricOutcome* peak = nullptr;
+  for (const auto& m : made.metrics)
+    if (m.metric == "peak_kpa") peak = &m;
+  ASSERT_NE(peak, nullptr);
+  EXPECT_NEAR(peak->value, 0.12, 1e-15);
+  ASSERT_EQ(peak->seed_values.size(), 3u);
+  EXPECT_NEAR(peak->seed_values[2], 0.24, 1e-15);
+  std::ifstream md(dir_ / "make" / "regress.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_NE(text.str().find("mean over seeds 1 2 6"), std::string::npos) << text.str();
+}
+
+TEST_F(Regress, RepeatedSeedIsAnError) {
+  const std::string what = suite_error("    set: [\"stages.push.steps=20\"]\n",
+                                       "    set: [\"stages.push.steps=20\"]\n    seeds: [4, 4]\n");
+  EXPECT_NE(what.find("cases[0].seeds[1]"), std::string::npos) << what;
+  EXPECT_NE(what.find("listed twice"), std::string::npos) << what;
+}
+
 TEST_F(Regress, RefusesToOverwriteWithoutTheFlags) {
   const Reducer world;
   RegressSettings update = settings("make");
