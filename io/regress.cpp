@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -192,11 +193,7 @@ void write_reports(const fs::path& dir, const RegressSuite& suite, const Referen
     for (const auto& r : outcome.metrics) {
       if (r.case_name != c->name) continue;
       md << "| " << r.metric << " |";
-      for (const double v : r.seed_values) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.6g", v);
-        md << " " << buf << " |";
-      }
+      for (const double v : r.seed_values) md << " " << short_number_text(v) << " |";
       md << "\n";
     }
   }
@@ -232,15 +229,16 @@ RegressOutcome run_regress(const RegressSuite& suite, const RegressSettings& set
       std::fflush(stdout);
     }
     // One run per seed (or one with the scenario's seed); each metric is then the mean of the runs.
-    const std::vector<std::int64_t> seeds = c->seeds.empty() ? std::vector<std::int64_t>{-1} : c->seeds;
+    std::vector<std::optional<std::int64_t>> seeds(c->seeds.begin(), c->seeds.end());
+    if (seeds.empty()) seeds.emplace_back();
     std::vector<std::vector<MetricOutcome>> runs;
     const auto t0 = std::chrono::steady_clock::now();
-    for (const std::int64_t seed : seeds) {
+    for (const auto& seed : seeds) {
       std::vector<std::string> overrides = c->overrides;
       fs::path seed_dir = run_dir;
-      if (seed >= 0) {
-        overrides.push_back("seed=" + std::to_string(seed));
-        seed_dir /= "seed_" + std::to_string(seed);
+      if (seed) {
+        overrides.push_back("seed=" + std::to_string(*seed));
+        seed_dir /= "seed_" + std::to_string(*seed);
       }
       spec::Scenario sc = parse_scenario(c->scenario_text, c->scenario_file, overrides);
       resolve_file_sources(sc);

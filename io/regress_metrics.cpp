@@ -10,16 +10,6 @@
 #include <stdexcept>
 
 namespace ballast::io {
-namespace {
-
-std::string g6(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-}  // namespace
-
 double Tolerance::allowed(double reference) const { return std::max(absolute, relative * std::abs(reference)); }
 
 bool Tolerance::passes(double value, double reference) const {
@@ -86,8 +76,8 @@ std::string format_outcome_table(const std::vector<MetricOutcome>& rows) {
     const bool ref = r.reference.has_value();
     std::string result = r.pass ? "pass" : "FAIL";
     if (!r.note.empty()) result += " (" + r.note + ")";
-    cells.push_back({r.case_name, r.metric, g6(r.value), ref ? g6(*r.reference) : "-",
-                     ref ? g6(r.value - *r.reference) : "-", ref ? g6(r.tolerance.allowed(*r.reference)) : "-", result});
+    cells.push_back({r.case_name, r.metric, short_number_text(r.value), ref ? short_number_text(*r.reference) : "-",
+                     ref ? short_number_text(r.value - *r.reference) : "-", ref ? short_number_text(r.tolerance.allowed(*r.reference)) : "-", result});
   }
   std::vector<std::size_t> width(cells[0].size(), 0);
   for (const auto& row : cells)
