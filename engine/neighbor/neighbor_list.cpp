@@ -29,6 +29,13 @@ int radius_exponent(double r) {
 
 }  // namespace
 
+PairExclusion::PairExclusion(std::size_t materials, std::vector<std::uint8_t> rules)
+    : materials_(materials), rules_(std::move(rules)) {
+  if (rules_.size() != materials_ * materials_)
+    throw std::invalid_argument("PairExclusion: rules must be materials x materials");
+  any_ = std::any_of(rules_.begin(), rules_.end(), [](std::uint8_t r) { return r != keep; });
+}
+
 void CellGrid::bin(const Particles& p, double cell_size) {
   all_.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) all_[i] = static_cast<std::uint32_t>(i);
@@ -133,10 +140,7 @@ void NeighborList::search(const Particles& p, std::uint32_t i, std::size_t c, bo
           const std::uint32_t j = sorted[k];
           if (p.id[j] <= idi) continue;
           const double cut = reach_i + p.radius[j];
-          if ((p.x[j] - xi).squaredNorm() < cut * cut) {
-            pair_owner_.push_back(i);
-            pair_partner_.push_back(j);
-          }
+          if ((p.x[j] - xi).squaredNorm() < cut * cut) add_pair(p, i, j);
         }
         continue;
       }
@@ -147,13 +151,16 @@ void NeighborList::search(const Particles& p, std::uint32_t i, std::size_t c, bo
         if (i_first ? !i_owned : j >= p.n_owned) continue;
         // The cutoff is added up as the owner's list would: (own radius + skin) + partner's.
         const double cut = i_first ? reach_i + p.radius[j] : (p.radius[j] + skin) + ri;
-        if ((p.x[j] - xi).squaredNorm() < cut * cut) {
-          pair_owner_.push_back(i_first ? i : j);
-          pair_partner_.push_back(i_first ? j : i);
-        }
+        if ((p.x[j] - xi).squaredNorm() < cut * cut) add_pair(p, i_first ? i : j, i_first ? j : i);
       }
     }
   }
+}
+
+void NeighborList::add_pair(const Particles& p, std::uint32_t owner, std::uint32_t mate) {
+  if (exclusion_.any() && exclusion_.excludes(p, owner, mate)) return;
+  pair_owner_.push_back(owner);
+  pair_partner_.push_back(mate);
 }
 
 void NeighborList::build(const Particles& p, double skin) {

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace ballast {
@@ -47,11 +48,43 @@ class CellGrid {
   std::vector<std::uint32_t> all_;  // 0 .. n-1, for the all-spheres overload
 };
 
+/// Pairs no contact law evaluates, left out of the list: a material pair without a law, or two
+/// spheres of one body whose law lets a body pass through itself (clusters: their template
+/// overlaps are their shape). In the ballast chamber nine in ten listed ballast pairs were such
+/// cluster mates, each tested and skipped every step. The owner of the laws fills the rules;
+/// an empty rule set keeps every pair.
+class PairExclusion {
+ public:
+  enum Rule : std::uint8_t { keep = 0, skip_same_body = 1, skip = 2 };
+
+  PairExclusion() = default;
+  /// Rules per material pair, row-major materials x materials.
+  PairExclusion(std::size_t materials, std::vector<std::uint8_t> rules);
+
+  [[nodiscard]] std::size_t materials() const { return materials_; }
+  [[nodiscard]] Rule rule(std::size_t a, std::size_t b) const { return static_cast<Rule>(rules_[a * materials_ + b]); }
+  /// Whether any pair can be left out.
+  [[nodiscard]] bool any() const { return any_; }
+  [[nodiscard]] bool excludes(const Particles& p, std::uint32_t i, std::uint32_t j) const {
+    const auto rule = rules_[static_cast<std::size_t>(p.material[i]) * materials_ + static_cast<std::size_t>(p.material[j])];
+    return rule == skip || (rule == skip_same_body && p.body[i] >= 0 && p.body[i] == p.body[j]);
+  }
+  friend bool operator==(const PairExclusion&, const PairExclusion&) = default;
+
+ private:
+  std::size_t materials_ = 0;
+  std::vector<std::uint8_t> rules_;
+  bool any_ = false;
+};
+
 /// Half Verlet list in CSR form: partners of owned sphere i are partner[first[i] .. first[i+1]).
 class NeighborList {
  public:
-  /// Rebuilds the list for cutoff ri + rj + skin.
+  /// Rebuilds the list for cutoff ri + rj + skin, without the pairs `exclusion()` leaves out.
   void build(const Particles& p, double skin);
+  /// The pairs left out from the next build on (none by default).
+  void set_exclusion(PairExclusion exclusion) { exclusion_ = std::move(exclusion); }
+  [[nodiscard]] const PairExclusion& exclusion() const { return exclusion_; }
 
   [[nodiscard]] std::size_t pair_count() const { return partner.size(); }
   /// Number of size classes of the last build (1 for a monodisperse or narrow packing).
@@ -70,6 +103,10 @@ class NeighborList {
   /// pair has an owned owner here.
   void search(const Particles& p, std::uint32_t i, std::size_t c, bool same_class, double skin);
 
+  /// Appends pair (owner, partner) unless the exclusion leaves it out.
+  void add_pair(const Particles& p, std::uint32_t owner, std::uint32_t mate);
+
+  PairExclusion exclusion_;
   CellGrid grid_;                               // all spheres, for cell_order
   std::vector<CellGrid> class_grids_;
   std::vector<int> class_exponent_;             // binary exponent of each class's radii

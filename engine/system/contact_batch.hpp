@@ -36,6 +36,7 @@ struct ContactBatch {
   alignas(64) double wjx[capacity], wjy[capacity], wjz[capacity];
   alignas(64) double inv_mass_sum[capacity];
   alignas(64) double sx[capacity], sy[capacity], sz[capacity];  ///< shear history in and out
+  alignas(64) double kn[capacity], ks[capacity], mu[capacity];  ///< the pair's law
   // Results: force on j, n x force, lever arms, normal force, dissipation.
   alignas(64) double fx[capacity], fy[capacity], fz[capacity];
   alignas(64) double nfx[capacity], nfy[capacity], nfz[capacity];
@@ -52,6 +53,8 @@ struct ContactBatch {
       wix[c] = wiy[c] = wiz[c] = wjx[c] = wjy[c] = wjz[c] = 0.0;
       inv_mass_sum[c] = 1.0;
       sx[c] = sy[c] = sz[c] = 0.0;
+      kn[c] = ks[c] = 1.0;
+      mu[c] = 0.0;
     }
   }
 };
@@ -73,18 +76,18 @@ inline Lanes select(const Lanes::mask_type& m, const Lanes& a, const Lanes& b) {
   return out;
 }
 /// critical_part() in lanes: beta * 2 sqrt(m k), skipped when beta is zero.
-inline Lanes critical_lanes(double beta, const Lanes& m, double k) {
+inline Lanes critical_lanes(double beta, const Lanes& m, const Lanes& k) {
   if (!(beta > 0.0)) return Lanes(0.0);
   return 2.0 * beta * stdx::sqrt(m * k);
 }
 }  // namespace batch_detail
 
-/// Evaluates `law` (fixed kn, ks) for every entry of `b` over the step `dt`.
+/// Evaluates the linear law for every entry of `b` over the step `dt`: each entry's kn, ks and mu,
+/// and the dashpot settings of `law` (the same for all entries).
 inline void evaluate_linear_batch(const LinearContactLaw& law, double dt, ContactBatch& b) {
   using namespace batch_detail;
-  const double kn = law.kn;
-  const double ks = law.ks;
   for (std::size_t c = 0; c < b.count; c += Lanes::size()) {
+    const Lanes kn = load(b.kn + c), ks = load(b.ks + c);
     const Lanes dx = load(b.dx + c), dy = load(b.dy + c), dz = load(b.dz + c);
     const Lanes ri = load(b.ri + c), rj = load(b.rj + c);
     const Lanes r = stdx::sqrt(dx * dx + dy * dy + dz * dz);
@@ -125,11 +128,11 @@ inline void evaluate_linear_batch(const LinearContactLaw& law, double dt, Contac
     sy *= keep;
     sz *= keep;
     const Lanes ox = sx, oy = sy, oz = sz;
-    const double ks_dt = ks * dt;
+    const Lanes ks_dt = ks * dt;
     sx -= ks_dt * vtx;
     sy -= ks_dt * vty;
     sz -= ks_dt * vtz;
-    const Lanes limit = law.mu * stdx::max(fn_spring, Lanes(0.0));
+    const Lanes limit = load(b.mu + c) * stdx::max(fn_spring, Lanes(0.0));
     const Lanes mag2 = sx * sx + sy * sy + sz * sz;
     const auto sliding = mag2 > limit * limit;
     const Lanes slide_scale = select(mag2 > 0.0, limit / stdx::sqrt(select(mag2 > 0.0, mag2, Lanes(1.0))), Lanes(0.0));

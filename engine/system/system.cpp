@@ -187,7 +187,9 @@ void System::rebuild_from_saved(bool sort) {
   OwnedState owned{saved_contacts_, saved_wall_contacts_, bonds, work_};
   halo_->exchange(particles, domain, ghost_cutoff(), owned);
 
-  // 3. New list, history restored by key; bonds find their spheres by ID.
+  // 3. New list (without the pairs no law evaluates), history restored by key; bonds find their
+  //    spheres by ID.
+  if (!exclusion_current()) neighbors_.set_exclusion(contact_exclusion());  // allocates: only on a change
   neighbors_.build(particles, settings.skin);
   restore_history();
   map_ids();
@@ -276,12 +278,38 @@ void System::find_wall_candidates() {
   }
 }
 
+PairExclusion::Rule System::exclusion_rule(std::size_t a, std::size_t b) const {
+  const LinearContactLaw* law = laws.contact(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
+  if (law == nullptr) return PairExclusion::skip;
+  return law->same_body ? PairExclusion::keep : PairExclusion::skip_same_body;
+}
+
+PairExclusion System::contact_exclusion() const {
+  const std::size_t nmat = laws.material_count();
+  std::vector<std::uint8_t> rules(nmat * nmat);
+  for (std::size_t a = 0; a < nmat; ++a)
+    for (std::size_t b = 0; b < nmat; ++b) rules[a * nmat + b] = exclusion_rule(a, b);
+  return {nmat, std::move(rules)};
+}
+
+bool System::exclusion_current() const {
+  const PairExclusion& listed = neighbors_.exclusion();
+  const std::size_t nmat = laws.material_count();
+  if (listed.materials() != nmat) return false;
+  for (std::size_t a = 0; a < nmat; ++a)
+    for (std::size_t b = 0; b < nmat; ++b)
+      if (listed.rule(a, b) != exclusion_rule(a, b)) return false;
+  return true;
+}
+
 bool System::rebuild_needed() const {
   const double max_d2 = max_drift2_;  // measured by the drift of this step
   double wall_move = 0.0;
   for (const auto& wall : walls) wall_move = std::max(wall_move, wall.moved_since_rebuild());
   const double d = std::sqrt(max_d2);
-  const bool local = rebuild_requested_ || 2.0 * d > settings.skin || d + wall_move > settings.skin;
+  // The law table may change between steps (a stage's new law): the list must follow it.
+  const bool local = rebuild_requested_ || 2.0 * d > settings.skin || d + wall_move > settings.skin ||
+                     !exclusion_current();
   return reducer().any(local);
 }
 
@@ -345,7 +373,7 @@ void System::compute_forces(double dt) {
   timers.lap(Phase::halo, t0);
 }
 
-const LinearContactLaw* System::uniform_contact_law() {
+const LinearContactLaw* System::batchable_contact_laws() {
   const std::size_t nmat = laws.material_count();
   if (materials_seen_at_ != rebuilds_ || material_present_.size() != nmat) {
     material_present_.assign(nmat, 0);
@@ -359,19 +387,24 @@ const LinearContactLaw* System::uniform_contact_law() {
     for (std::size_t b = 0; b < nmat && material_present_[a] != 0; ++b) {
       if (material_present_[b] == 0) continue;
       const LinearContactLaw* law = laws.contact(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
-      if (law == nullptr || law->deformability || law->effects.any() || !law->same_body) return nullptr;
+      // No law, or a law that leaves a body's own pairs alone: those pairs are not listed.
+      if (law == nullptr) continue;
+      if (law->effects.any()) return nullptr;
       if (first == nullptr) first = law;
-      else if (!(*law == *first)) return nullptr;
+      else if (law->beta_n != first->beta_n || law->beta_s != first->beta_s || law->gamma_n != first->gamma_n ||
+               law->gamma_s != first->gamma_s || law->no_tension != first->no_tension)
+        return nullptr;
     }
   }
   return first;
 }
 
 void System::compute_contacts(double dt) {
-  // Most models use one law with fixed stiffnesses for every pair: hoisting it out of the pair
-  // loop saves the table look-up and the stiffness branches per contact.
-  if (const LinearContactLaw* uniform = uniform_contact_law()) {
-    batched_contacts(dt, *uniform);
+  // Plain linear laws (the common case) are evaluated in SIMD batches. The batches trust the list
+  // to hold only pairs a law evaluates, so a law table changed since the last build (forces
+  // wanted before the next step's rebuild) takes the per-pair checks of the scalar loop.
+  if (const LinearContactLaw* dashpots = batchable_contact_laws(); dashpots != nullptr && exclusion_current()) {
+    batched_contacts(dt, *dashpots);
     return;
   }
   if (effect_width_ > 0) {
@@ -505,6 +538,11 @@ void System::gather_state(std::size_t i, std::size_t start, ContactBatch& b) con
     b.sx[e] = pair_shear_[k][0];
     b.sy[e] = pair_shear_[k][1];
     b.sz[e] = pair_shear_[k][2];
+    // Listed pairs all have a law (exclusion_current()).
+    const LinearContactLaw& law = *laws.contact(p.material[i], p.material[j]);
+    b.kn[e] = law.normal_stiffness(p.radius[i], p.radius[j]);
+    b.ks[e] = law.shear_stiffness(p.radius[i], p.radius[j]);
+    b.mu[e] = law.mu;
   }
 }
 

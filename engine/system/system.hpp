@@ -223,6 +223,12 @@ class System {
   /// Migration, ghosts and a new list from the saved histories (steps 2-3 of rebuild()).
   void rebuild_from_saved(bool sort);
   [[nodiscard]] bool rebuild_needed() const;
+  /// How the contact laws treat a pair of materials a, b in the neighbour list.
+  [[nodiscard]] PairExclusion::Rule exclusion_rule(std::size_t a, std::size_t b) const;
+  /// The pairs the current laws never evaluate (for the next list).
+  [[nodiscard]] PairExclusion contact_exclusion() const;
+  /// Whether the list was built for the current laws (checked every step, without allocating).
+  [[nodiscard]] bool exclusion_current() const;
   /// Forces at the current positions; `dt` is the step over which the incremental laws (shear
   /// springs, bonds) advance their history: settings.dt in advance(), 0 in initialize().
   void compute_forces(double dt);
@@ -230,16 +236,18 @@ class System {
   /// The sphere-sphere pair loop; `law_of(i, j)` gives the PairLaw of a touching pair.
   template <class LawOf>
   void sphere_contacts(double dt, const LawOf& law_of);
-  /// The one non-deformable law every pair of local materials uses, or nullptr if they differ.
-  [[nodiscard]] const LinearContactLaw* uniform_contact_law();
-  /// The pair loop for one uniform law: touching pairs are gathered into batches evaluated in
-  /// SIMD lanes (see contact_batch.hpp).
-  void batched_contacts(double dt, const LinearContactLaw& law);
+  /// If every law between local materials is the plain linear law (no effects) with the same
+  /// dashpot settings, one of them (for those settings), else nullptr. Stiffness and friction may
+  /// differ from law to law: they travel with each pair in the batch.
+  [[nodiscard]] const LinearContactLaw* batchable_contact_laws();
+  /// The pair loop for plain linear laws: touching pairs are gathered into batches evaluated in
+  /// SIMD lanes (see contact_batch.hpp); `dashpots` gives the shared dashpot settings.
+  void batched_contacts(double dt, const LinearContactLaw& dashpots);
   /// Appends the touching pairs among list entries [k0, k1) of sphere i to `b` (partner and
   /// list index); clears the history of the pairs that came apart.
   void gather_touching(std::size_t i, std::uint32_t k0, std::uint32_t k1, ContactBatch& b);
-  /// Fills offsets, radii, velocities, masses and shear of batch entries [start, b.count) of
-  /// sphere i.
+  /// Fills offsets, radii, velocities, masses, shear, stiffnesses and friction of batch entries
+  /// [start, b.count) of sphere i.
   void gather_state(std::size_t i, std::size_t start, ContactBatch& b) const;
   /// Evaluates the gathered batch and adds its forces, in batch order; empties the batch.
   void flush_batch(double dt, const LinearContactLaw& law, double& slip, double& dash);

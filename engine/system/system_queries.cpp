@@ -29,10 +29,11 @@ std::int64_t System::install_bonds() {
   std::unordered_set<std::pair<ParticleId, ParticleId>, PairHash> existing;
   for (std::size_t k = 0; k < bonds.size(); ++k) existing.insert({bonds.a[k], bonds.b[k]});
 
-  // The current list holds pairs within ri + rj + skin; a larger bond gap needs its own search.
+  // The current list holds pairs within ri + rj + skin, without the pairs no contact law
+  // evaluates (cluster mates are what bonds join); a larger bond gap needs a wider search.
   NeighborList wide;
-  const bool own_list = max_gap >= settings.skin;
-  if (own_list) wide.build(particles, max_gap * 1.001);
+  const bool own_list = max_gap >= settings.skin || neighbors_.exclusion().any();
+  if (own_list) wide.build(particles, max_gap >= settings.skin ? max_gap * 1.001 : settings.skin);
   const NeighborList& list = own_list ? wide : neighbors_;
 
   const Particles& p = particles;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 #include <set>
 
@@ -134,6 +135,54 @@ TEST(NeighborListClasses, NarrowRadiiMakeOneClass) {
   // Each sphere of a 4 x 4 x 4 grid at 10 mm touches its 6 face neighbours within the cutoff.
   EXPECT_EQ(list.pair_count(), 3u * 4 * 4 * 3);
 }
+
+// Three materials: 0 (clusters: mates of one body never touch), 1 (touches everything, its own
+// body included), 2 (no law with material 0). The list must hold exactly the brute-force pairs
+// the rules keep, ghosts included; any() says whether a rule set leaves anything out.
+class NeighborListExclusionTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(NeighborListExclusionTest, LeavesOutExactlyTheExcludedPairs) {
+  const bool periodic = GetParam();
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Particles p;
+  const Domain d = box(Vec3(0.2, 0.16, 0.12), periodic);
+  for (int k = 0; k < 400; ++k) {
+    const Vec3 x(0.2 * u(rng), 0.16 * u(rng), 0.12 * u(rng));
+    const auto material = static_cast<MaterialIndex>(k % 3);
+    const BodyId body = k % 5 == 0 ? -1 : static_cast<BodyId>((k / 3) % 3);  // few bodies: many mates
+    p.add(static_cast<ParticleId>(7919 * k % 4001), x, k % 4 == 0 ? 0.02 : 0.004 + 0.006 * u(rng), 1.0, material, body);
+  }
+  const double skin = 0.002;
+  add_ghosts(p, d, 2 * 0.02 + skin);
+  using R = PairExclusion;
+  const PairExclusion rules(3, {R::skip_same_body, R::keep, R::skip,  //
+                                R::keep, R::keep, R::keep,            //
+                                R::skip, R::keep, R::keep});
+  EXPECT_TRUE(rules.any());
+  EXPECT_FALSE(PairExclusion(3, std::vector<std::uint8_t>(9, R::keep)).any());
+
+  NeighborList list;
+  list.set_exclusion(rules);
+  list.build(p, skin);
+  std::map<ParticleId, std::size_t> index;
+  for (std::size_t i = 0; i < p.n_owned; ++i) index[p.id[i]] = i;
+  PairSet expected, dropped_same_body, dropped_no_law;
+  for (const auto& [a, b] : brute_force(p, d, skin)) {
+    const std::size_t i = index[a], j = index[b];
+    const int mi = p.material[i], mj = p.material[j];
+    const bool mates = p.body[i] >= 0 && p.body[i] == p.body[j];
+    if ((mi == 0 && mj == 2) || (mi == 2 && mj == 0)) dropped_no_law.insert({a, b});
+    else if (mi == 0 && mj == 0 && mates) dropped_same_body.insert({a, b});
+    else expected.insert({a, b});
+  }
+  EXPECT_GT(dropped_same_body.size(), 20u);
+  EXPECT_GT(dropped_no_law.size(), 20u);
+  EXPECT_GT(expected.size(), 100u);
+  EXPECT_EQ(from_list(p, list), expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(OpenAndPeriodic, NeighborListExclusionTest, ::testing::Bool());
 
 }  // namespace
 }  // namespace ballast
