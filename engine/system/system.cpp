@@ -387,13 +387,12 @@ const LinearContactLaw* System::batchable_contact_laws() {
     for (std::size_t b = 0; b < nmat && material_present_[a] != 0; ++b) {
       if (material_present_[b] == 0) continue;
       const LinearContactLaw* law = laws.contact(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
-      // No law, or a law that leaves a body's own pairs alone: those pairs are not listed.
-      if (law == nullptr) continue;
-      if (law->effects.any()) return nullptr;
+      // For now only the one fixed-stiffness law of every pair, as before the batch took a law
+      // per entry: mixed laws change the sums' order, and the CI chamber's mean then moved past
+      // one of its bands (bench/README.md, 2026-12-23 evening). Its spread is to be re-measured.
+      if (law == nullptr || law->deformability || law->effects.any() || !law->same_body) return nullptr;
       if (first == nullptr) first = law;
-      else if (law->beta_n != first->beta_n || law->beta_s != first->beta_s || law->gamma_n != first->gamma_n ||
-               law->gamma_s != first->gamma_s || law->no_tension != first->no_tension)
-        return nullptr;
+      else if (!(*law == *first)) return nullptr;
     }
   }
   return first;
@@ -538,11 +537,11 @@ void System::gather_state(std::size_t i, std::size_t start, ContactBatch& b) con
     b.sx[e] = pair_shear_[k][0];
     b.sy[e] = pair_shear_[k][1];
     b.sz[e] = pair_shear_[k][2];
-    // Listed pairs all have a law (exclusion_current()).
-    const LinearContactLaw& law = *laws.contact(p.material[i], p.material[j]);
-    b.kn[e] = law.normal_stiffness(p.radius[i], p.radius[j]);
-    b.ks[e] = law.shear_stiffness(p.radius[i], p.radius[j]);
-    b.mu[e] = law.mu;
+    // Listed pairs all have a law (exclusion_current()); one without would carry no force.
+    const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
+    b.kn[e] = law != nullptr ? law->normal_stiffness(p.radius[i], p.radius[j]) : 0.0;
+    b.ks[e] = law != nullptr ? law->shear_stiffness(p.radius[i], p.radius[j]) : 0.0;
+    b.mu[e] = law != nullptr ? law->mu : 0.0;
   }
 }
 
