@@ -66,10 +66,9 @@ class PairExclusion {
   /// Whether any pair can be left out.
   [[nodiscard]] bool any() const { return any_; }
   [[nodiscard]] bool excludes(const Particles& p, std::uint32_t i, std::uint32_t j) const {
-    const auto rule = rules_[static_cast<std::size_t>(p.material[i]) * materials_ + static_cast<std::size_t>(p.material[j])];
-    return rule == skip || (rule == skip_same_body && p.body[i] >= 0 && p.body[i] == p.body[j]);
+    const Rule r = rule(static_cast<std::size_t>(p.material[i]), static_cast<std::size_t>(p.material[j]));
+    return r == skip || (r == skip_same_body && p.body[i] >= 0 && p.body[i] == p.body[j]);
   }
-  friend bool operator==(const PairExclusion&, const PairExclusion&) = default;
 
  private:
   std::size_t materials_ = 0;

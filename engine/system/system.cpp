@@ -399,7 +399,7 @@ const LinearContactLaw* System::batchable_contact_laws() {
 }
 
 void System::compute_contacts(double dt) {
-  // Plain linear laws (the common case) are evaluated in SIMD batches. The batches trust the list
+  // One plain linear law for every pair is evaluated in SIMD batches. The batches trust the list
   // to hold only pairs a law evaluates, so a law table changed since the last build (forces
   // wanted before the next step's rebuild) takes the per-pair checks of the scalar loop.
   if (const LinearContactLaw* dashpots = batchable_contact_laws(); dashpots != nullptr && exclusion_current()) {

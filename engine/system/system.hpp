@@ -236,9 +236,9 @@ class System {
   /// The sphere-sphere pair loop; `law_of(i, j)` gives the PairLaw of a touching pair.
   template <class LawOf>
   void sphere_contacts(double dt, const LawOf& law_of);
-  /// If every law between local materials is the plain linear law (no effects) with the same
-  /// dashpot settings, one of them (for those settings), else nullptr. Stiffness and friction may
-  /// differ from law to law: they travel with each pair in the batch.
+  /// The one fixed-stiffness law (no effects, bodies touching themselves) every pair of local
+  /// materials uses, or nullptr. The batch carries kn, ks and mu per entry, so mixed laws could
+  /// go through it too; they wait for a seed study (bench/README.md, 2026-12-23 evening).
   [[nodiscard]] const LinearContactLaw* batchable_contact_laws();
   /// The pair loop for plain linear laws: touching pairs are gathered into batches evaluated in
   /// SIMD lanes (see contact_batch.hpp); `dashpots` gives the shared dashpot settings.
