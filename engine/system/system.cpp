@@ -387,12 +387,14 @@ const LinearContactLaw* System::batchable_contact_laws() {
     for (std::size_t b = 0; b < nmat && material_present_[a] != 0; ++b) {
       if (material_present_[b] == 0) continue;
       const LinearContactLaw* law = laws.contact(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
-      // For now only the one fixed-stiffness law of every pair, as before the batch took a law
-      // per entry: mixed laws change the sums' order, and the CI chamber's mean then moved past
-      // one of its bands (bench/README.md, 2026-12-23 evening). Its spread is to be re-measured.
-      if (law == nullptr || law->deformability || law->effects.any() || !law->same_body) return nullptr;
+      // No law, or a law that leaves a body's own pairs alone: those pairs are not listed. The
+      // batch carries each entry's stiffnesses and friction; the dashpots must be shared.
+      if (law == nullptr) continue;
+      if (law->effects.any()) return nullptr;
       if (first == nullptr) first = law;
-      else if (!(*law == *first)) return nullptr;
+      else if (law->beta_n != first->beta_n || law->beta_s != first->beta_s || law->gamma_n != first->gamma_n ||
+               law->gamma_s != first->gamma_s || law->no_tension != first->no_tension)
+        return nullptr;
     }
   }
   return first;

@@ -236,9 +236,8 @@ class System {
   /// The sphere-sphere pair loop; `law_of(i, j)` gives the PairLaw of a touching pair.
   template <class LawOf>
   void sphere_contacts(double dt, const LawOf& law_of);
-  /// The one fixed-stiffness law (no effects, bodies touching themselves) every pair of local
-  /// materials uses, or nullptr. The batch carries kn, ks and mu per entry, so mixed laws could
-  /// go through it too; they wait for a seed study (bench/README.md, 2026-12-23 evening).
+  /// A law whose dashpot settings every pair of local materials shares, when all of their laws
+  /// are plain linear ones (no effects), or nullptr. The batch takes kn, ks and mu per entry.
   [[nodiscard]] const LinearContactLaw* batchable_contact_laws();
   /// The pair loop for plain linear laws: touching pairs are gathered into batches evaluated in
   /// SIMD lanes (see contact_batch.hpp); `dashpots` gives the shared dashpot settings.
