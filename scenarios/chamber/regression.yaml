@@ -3,31 +3,31 @@
 # timeseries.csv (or porosity.csv) over one stage's rows; the stored values are in
 # regression_references.yaml (rewrite with --update-references). Sleeper stress is negative in
 # compression, so scale -1e-3 gives kPa of compression. Tolerances: README.md, "Regression
-# suite": 1.5 x the largest departure over several partitions of the same run (tiny: five, each
-# the mean of eight seeds; reduced: five, plus the bond-loop change of 2026-12-23), which change
-# nothing but the order of the force sums.
+# suite". tiny: three standard errors of the 32-seed mean of a change that reorders the force
+# sums (96 paired seeds, 2026-12-23). reduced: 1.5 x the largest departure over five partitions
+# of the same run, plus the bond-loop change of 2026-12-23.
 cases:
-  # CI: ~25 s on a quiet machine. A smoke test of the chain (pour, seat, push, one cycle). Its 24
-  # stones settle chaotically, so one run's pile and push stress move with the last bits; the
-  # mean of eight seeds holds to ~0.01 in porosity and ~1 kPa in push stress.
+  # CI: ~80 s on a quiet machine. A smoke test of the chain (pour, seat, push, one cycle). Its 24
+  # stones settle chaotically, so one run's pile and push stress move with the last bits (seed to
+  # seed: 0.05 in porosity, 7 kPa in push stress); the mean of 32 seeds holds to ~0.005 and ~1.3 kPa.
   - name: tiny
     scenario: ci_tiny.yaml
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32]
     metrics:
       - {name: porosity_settled, file: porosity.csv, column: porosity_mean, stage: settle, at: last,
-         tolerance: {absolute: 0.022}}
+         tolerance: {absolute: 0.015}}
       - {name: sleeper_seated_mm, column: sleeper_dz, stage: seat, at: last, scale: -1000.0,
          tolerance: {absolute: 0.25}}
       - {name: push_mm, column: sleeper_dz, stage: monotonic, at: last, minus: stage_start, scale: -1000.0,
          tolerance: {relative: 0.001}}
       - {name: push_kpa, column: sleeper_stress, stage: monotonic, at: mean_last_half, scale: -1.0e-3,
-         tolerance: {absolute: 1.2}}
+         tolerance: {absolute: 4.0}}
       - {name: push_peak_kpa, column: sleeper_stress, stage: monotonic, at: min, scale: -1.0e-3,
-         tolerance: {absolute: 17.0}}
+         tolerance: {absolute: 21.0}}
       - {name: cycle_mm, column: sleeper_dz, stage: cyclic, at: last, minus: stage_start, scale: -1000.0,
-         tolerance: {absolute: 0.005}}
+         tolerance: {absolute: 0.012}}
       - {name: porosity_end, file: porosity.csv, column: porosity_mean, stage: cyclic, at: last,
-         tolerance: {absolute: 0.019}}
+         tolerance: {absolute: 0.015}}
       - {name: bonds_broken, column: bonds_broken, at: last, tolerance: {absolute: 0.5}}
   - name: reduced
     scenario: reduced_unreinforced.yaml

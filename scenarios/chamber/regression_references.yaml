@@ -2,19 +2,19 @@
 # Each value has 17 significant digits; commit, date and ranks say where it was made.
 cases:
   - name: tiny
-    commit: "47aa1216e99e-dirty"
-    date: "2026-12-23T16:02:28Z"
+    commit: "54fe8254c719-dirty"
+    date: "2026-12-23T21:30:16Z"
     ranks: 2
-    scenario_hash: "61588e61b3fa9acc"
+    scenario_hash: "57551d4861d0a9e3"
     metrics:
-      - {name: porosity_settled, value: 0.51296028500000002, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
-      - {name: sleeper_seated_mm, value: 41.560338816250002, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
+      - {name: porosity_settled, value: 0.54733813500000006, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
+      - {name: sleeper_seated_mm, value: 41.731482032499997, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
       - {name: push_mm, value: 12, definition: "timeseries.csv sleeper_dz stage monotonic at last minus stage_start scale -1000"}
-      - {name: push_kpa, value: 4.2949401109479579, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
-      - {name: push_peak_kpa, value: 39.766150793125, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
-      - {name: cycle_mm, value: 0.35729192125000075, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
-      - {name: porosity_end, value: 0.50987642, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
-      - {name: bonds_broken, value: 1.125, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
+      - {name: push_kpa, value: 3.2243347495200929, definition: "timeseries.csv sleeper_stress stage monotonic at mean_last_half scale -0.001"}
+      - {name: push_peak_kpa, value: 37.12602348250001, definition: "timeseries.csv sleeper_stress stage monotonic at min scale -0.001"}
+      - {name: cycle_mm, value: 0.3566537018749994, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
+      - {name: porosity_end, value: 0.54087806156250007, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
+      - {name: bonds_broken, value: 0.71875, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
   - name: reduced
     commit: "eedf89db7356"
     date: "2026-12-13T12:27:05Z"
