@@ -92,7 +92,7 @@ if(ballast_post_python)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/restart_faults.sh $<TARGET_FILE:ballast> ${ballast_post_python}
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(io.restart_faults PROPERTIES LABELS "mpi;slow" TIMEOUT 600 PROCESSORS 2 RUN_SERIAL TRUE)
-  # The chamber folder's analysis scripts (cycle_envelope.py, chamber_summary.py).
+  # The chamber folder's analysis scripts (cycle_envelope.py, chamber_summary.py, geocell_tear.py).
   add_test(NAME scenarios.chamber_scripts
            COMMAND ${ballast_post_python} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/chamber/test_chamber_scripts.py)
   set_tests_properties(scenarios.chamber_scripts PROPERTIES LABELS unit TIMEOUT 60)

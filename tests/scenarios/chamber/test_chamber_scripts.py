@@ -18,6 +18,7 @@ CHAMBER = pathlib.Path(__file__).resolve().parents[3] / "scenarios" / "chamber"
 sys.path.insert(0, str(CHAMBER))
 import chamber_summary  # noqa: E402
 import cycle_envelope  # noqa: E402
+import geocell_tear  # noqa: E402
 
 
 def waveform(s):
@@ -130,6 +131,77 @@ class BreaksByThirdTest(unittest.TestCase):
                 chamber_summary.breaks_by_third(str(run), 0.3, 0.2)
             self.assertIn("300 mm deep", out.getvalue())
             self.assertIn("1 / 1 / 2 (of 4)", out.getvalue())
+
+
+def write_sheet_snapshot(path, wall_fn):
+    """One rank file: a row of ten 1 mm wall spheres along x, bonded in a chain (bond k joins
+    spheres k and k + 1, tension wall_fn[k] in N), and two 10 mm stones, one 3 mm off the row's
+    sphere 2 and one far away."""
+    import h5py
+    n = 10
+    pos = [[2e-3 * k, 0.0, 0.1] for k in range(n)] + [[4e-3, 0.0, 0.1 + 1e-3 + 3e-3 + 10e-3], [1.0, 1.0, 1.0]]
+    with h5py.File(path, "w") as f:
+        f.attrs["step"] = 1000
+        f["spheres/id"] = np.arange(1, n + 3)
+        f["spheres/position"] = np.array(pos)
+        f["spheres/radius"] = np.array([1e-3] * n + [10e-3, 10e-3])
+        f["spheres/material"] = np.array([1] * n + [0, 0], dtype=np.int32)
+        f["bonds/a"] = np.arange(1, n)
+        f["bonds/b"] = np.arange(2, n + 1)
+        f["bonds/broken"] = np.zeros(n - 1, dtype=np.uint8)
+        scol = ["radius", "kn", "ks", "sigma_c", "cohesion", "tan_phi", "beta", "overlap0", "contact_kn"]
+        tcol = ["fn", "fs_x", "fs_y", "fs_z", "mt", "mb_x", "mb_y", "mb_z", "un", "up"]
+        section = np.zeros((n - 1, len(scol)))
+        section[:, 0], section[:, 3], section[:, 4], section[:, 6] = 1e-3, 8.7e6, 3.98e7, 1.0
+        state = np.zeros((n - 1, len(tcol)))
+        state[:, 0] = wall_fn
+        f["bonds/section"], f["bonds/state"] = section, state
+        f["bonds/section_columns"] = np.array([c.encode() for c in scol])
+        f["bonds/state_columns"] = np.array([c.encode() for c in tcol])
+        f["scenario/text"] = np.array([b"name: sheet\nmaterials:\n  - {name: ballast, density: 2500}\n"
+                                       b"  - {name: geocell_wall, density: 950}   # HDPE\nwalls: []\n"])
+
+
+class GeocellTearTest(unittest.TestCase):
+    def test_material_names_follow_the_list_order(self):
+        text = "materials:\n  - {name: ballast, density: 2500}\n  # a note\n  - {name: geocell_wall}\ncontacts:\n  - {name: x}\n"
+        self.assertEqual(geocell_tear.material_names(text), ["ballast", "geocell_wall"])
+
+    def test_chain_and_clearance(self):
+        pts = np.array([[0.0, 0, 0], [0.002, 0, 0], [0.010, 0, 0], [0.003, 0, 0]])
+        d = geocell_tear.chain_distances(pts)
+        self.assertTrue(np.isinf(d[0]))
+        np.testing.assert_allclose(d[1:], [0.002, 0.008, 0.001])
+        c = geocell_tear.clearance(np.array([[0.0, 0, 0], [0.5, 0, 0]]), np.array([[0.1, 0, 0], [0.0, 0.02, 0]]),
+                                   np.array([0.05, 0.03]))
+        np.testing.assert_allclose(c, [-0.01, 0.35])
+
+    def test_a_crack_from_the_hot_bond(self):
+        # Bond 4 carries 0.9 sigma_c in tension, the rest 0.1; the breaks run from it along the row.
+        area = math.pi * 1e-6
+        fn = np.full(9, 0.1 * 8.7e6 * area)
+        fn[4] = 0.9 * 8.7e6 * area
+        with tempfile.TemporaryDirectory() as run:
+            run = pathlib.Path(run)
+            (run / "snap").mkdir()
+            write_sheet_snapshot(run / "snap" / "rank_0000.h5", fn)
+            with open(run / "breaks.csv", "w") as f:
+                f.write("time,step,x,y,z,mode,sigma,tau,bond_radius,id_a,id_b,body,body_load\n")
+                for step, a in ((2000, 5), (2010, 6), (2020, 4), (2030, 7)):
+                    x = 2e-3 * (a - 1) + 1e-3
+                    f.write(f"0,{step},{x},0,0.1,tension,8.7e6,0,0.001,{a},{a + 1},0,0\n")
+                f.write("0,9000,0,0,0.1,tension,8.7e6,0,0.001,1,2,0,0\n")  # after the window
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                geocell_tear.main([str(run / "snap"), str(run / "breaks.csv"), "1000", "5000"])
+            text = out.getvalue()
+            self.assertIn("4 'geocell_wall' breaks", text)
+            self.assertIn("100 % of the breaks within 5 mm", text)
+            self.assertIn("u 0.900 (+0.900 + 0.000) at (9, 0, 100) mm", text.splitlines()[4])
+            self.assertIn("step 2000: u 0.900", text)
+            self.assertIn("step 2010: u 0.100", text)
+            # Break sites lie 3 mm from the near stone's surface at best; the median site is further.
+            self.assertIn("inside a stone 0 %", text)
 
 
 if __name__ == "__main__":
