@@ -86,7 +86,8 @@ double System::effective_mass(double inv_sum, std::size_t i, std::size_t j) cons
   return 1.0 / (particles.inv_mass[i] + particles.inv_mass[j]);
 }
 
-System::System() : halo_(&serial_halo_), batch_(std::make_unique<ContactBatch>()) {}
+System::System()
+    : halo_(&serial_halo_), batch_(std::make_unique<ContactBatch>()), bond_batch_(std::make_unique<BondBatch>()) {}
 
 double System::ghost_cutoff() const {
   double rmax = 0.0;
@@ -675,6 +676,12 @@ void System::compute_bonds(double dt) {
   const bool nonlinear = std::any_of(laws.bond_laws.begin(), laws.bond_laws.end(),
                                      [](const ParallelBondLaw& l) { return NonlinearBondParams::of(l).on(); });
   breaks_before_ = bonds.breaks.size();
+  // The linear bond with no dashpot and no stress corrosion (every chamber model) goes through
+  // the SIMD batch.
+  if (!corrosion && !viscous && !nonlinear) {
+    batched_bonds(dt);
+    return;
+  }
   // Bond k is evaluated here if it acts (intact, or broken with an incremental-contact overlap
   // to cancel), both spheres are known, and this rank owns the lower ID.
   const auto evaluated = [&](std::size_t k) {
@@ -717,19 +724,7 @@ void System::compute_bonds(double dt) {
     const BondResult res = nonlinear ? evaluate_bond_law(k, nrm, v_rel, w_rel, dt)
                                      : evaluate_parallel_bond(bonds.section[k], nrm, v_rel, w_rel, dt, bonds.state[k], corrosion);
     if (res.failure != BondFailure::none) {
-      BreakEvent e;
-      e.time = time + dt;
-      e.step = dt > 0.0 ? step + 1 : step;
-      e.position = p.x[i] + arm_i;
-      e.mode = res.failure;
-      e.sigma = res.sigma;
-      e.tau = res.tau;
-      e.radius = bonds.section[k].radius;
-      e.a = bonds.a[k];
-      e.b = bonds.b[k];
-      e.body = bonds.body[k];
-      energy.bond_released += nonlinear ? bond_energy(k) : bond_strain_energy(bonds.section[k], bonds.state[k]);
-      bonds.mark_broken(k, e);
+      break_bond(k, p.x[i] + arm_i, res, dt, nonlinear ? bond_energy(k) : bond_strain_energy(bonds.section[k], bonds.state[k]));
       continue;
     }
     if (corrosion) [[unlikely]] corrode_bond(k, res.sigma, dt);
@@ -739,6 +734,99 @@ void System::compute_bonds(double dt) {
     p.t[j] += arm_j.cross(force) + res.moment;
     p.t[i] -= arm_i.cross(force) + res.moment;
   }
+}
+
+void System::break_bond(std::size_t k, const Vec3& centre, const BondResult& res, double dt, double released) {
+  BreakEvent e;
+  e.time = time + dt;
+  e.step = dt > 0.0 ? step + 1 : step;
+  e.position = centre;
+  e.mode = res.failure;
+  e.sigma = res.sigma;
+  e.tau = res.tau;
+  e.radius = bonds.section[k].radius;
+  e.a = bonds.a[k];
+  e.b = bonds.b[k];
+  e.body = bonds.body[k];
+  energy.bond_released += released;
+  bonds.mark_broken(k, e);
+}
+
+void System::batched_bonds(double dt) {
+  BondBatch& b = *bond_batch_;
+  const Particles& p = particles;
+  b.count = 0;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    // As in compute_bonds: both spheres known, this rank owns the lower ID, and the bond acts
+    // (intact, or broken with an incremental-contact overlap to cancel).
+    if (bonds.ia[k] < 0 || bonds.ib[k] < 0) continue;
+    const auto i = static_cast<std::size_t>(bonds.ia[k]);
+    if (i >= p.n_owned) continue;
+    const BondSection& s = bonds.section[k];
+    if (bonds.broken[k] && !(s.overlap0 > 0.0)) continue;
+    const auto j = static_cast<std::size_t>(bonds.ib[k]);
+    const std::size_t c = b.count++;
+    b.k[c] = static_cast<std::uint32_t>(k);
+    const Vec3 d = domain.minimum_image(p.x[j] - p.x[i]);
+    b.dx[c] = d[0], b.dy[c] = d[1], b.dz[c] = d[2];
+    b.ri[c] = p.radius[i], b.rj[c] = p.radius[j];
+    b.vix[c] = p.v[i][0], b.viy[c] = p.v[i][1], b.viz[c] = p.v[i][2];
+    b.vjx[c] = p.v[j][0], b.vjy[c] = p.v[j][1], b.vjz[c] = p.v[j][2];
+    b.wix[c] = p.w[i][0], b.wiy[c] = p.w[i][1], b.wiz[c] = p.w[i][2];
+    b.wjx[c] = p.w[j][0], b.wjy[c] = p.w[j][1], b.wjz[c] = p.w[j][2];
+    b.kn_area[c] = s.kn_area, b.ks_area[c] = s.ks_area, b.ks_polar[c] = s.ks_polar, b.kn_inertia[c] = s.kn_inertia;
+    b.inv_area[c] = s.inv_area, b.sigma_c[c] = s.sigma_c, b.cohesion[c] = s.cohesion, b.tan_phi[c] = s.tan_phi;
+    b.beta[c] = s.beta, b.r_over_inertia[c] = s.r_over_inertia, b.r_over_polar[c] = s.r_over_polar;
+    const BondState& st = bonds.state[k];
+    b.fn[c] = st.fn, b.fsx[c] = st.fs[0], b.fsy[c] = st.fs[1], b.fsz[c] = st.fs[2];
+    b.mt[c] = st.mt, b.mbx[c] = st.mb[0], b.mby[c] = st.mb[1], b.mbz[c] = st.mb[2];
+    if (b.count == BondBatch::capacity) flush_bond_batch(dt);
+  }
+  if (b.count > 0) flush_bond_batch(dt);
+}
+
+void System::flush_bond_batch(double dt) {
+  BondBatch& b = *bond_batch_;
+  b.pad();
+  evaluate_parallel_bond_batch(dt, b);
+  Particles& p = particles;
+  // In bond order, as the scalar loop: each sphere's forces are summed in the same order.
+  for (std::size_t c = 0; c < b.count; ++c) {
+    const std::size_t k = b.k[c];
+    const auto i = static_cast<std::size_t>(bonds.ia[k]);
+    const auto j = static_cast<std::size_t>(bonds.ib[k]);
+    const BondSection& s = bonds.section[k];
+    const Vec3 nrm(b.nx[c], b.ny[c], b.nz[c]);
+    const double gap = b.gap[c];
+    if (s.overlap0 > 0.0 && gap < 0.0) {
+      // Incremental contact: cancel the contact force of the overlap the pair had when bonded.
+      const Vec3 fc = (s.contact_kn * std::min(-gap, s.overlap0)) * nrm;
+      p.f[i] += fc;
+      p.f[j] -= fc;
+    }
+    if (bonds.broken[k]) continue;
+    BondState& st = bonds.state[k];
+    st.fn = b.fn[c];
+    st.fs = Vec3(b.fsx[c], b.fsy[c], b.fsz[c]);
+    st.mt = b.mt[c];
+    st.mb = Vec3(b.mbx[c], b.mby[c], b.mbz[c]);
+    const Vec3 arm_i = (p.radius[i] + 0.5 * gap) * nrm;
+    const Vec3 arm_j = arm_i - b.r[c] * nrm;
+    if (b.failure[c] != 0.0) [[unlikely]] {
+      BondResult res;
+      res.failure = b.failure[c] == 1.0 ? BondFailure::tension : BondFailure::shear;
+      parallel_bond_stresses(s, st, res.sigma, res.tau);
+      break_bond(k, p.x[i] + arm_i, res, dt, bond_strain_energy(s, st));
+      continue;
+    }
+    const Vec3 force(b.fx[c], b.fy[c], b.fz[c]);
+    const Vec3 moment(b.mx[c], b.my[c], b.mz[c]);
+    p.f[j] += force;
+    p.f[i] -= force;
+    p.t[j] += arm_j.cross(force) + moment;
+    p.t[i] -= arm_i.cross(force) + moment;
+  }
+  b.count = 0;
 }
 
 void System::compute_wall_contacts(double dt) {

@@ -11,6 +11,7 @@
 #include "engine/core/id_map.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
+#include "engine/system/bond_batch.hpp"
 #include "engine/system/contact_batch.hpp"
 #include "engine/system/serial_halo.hpp"
 #include "engine/system/sphere_group.hpp"
@@ -261,6 +262,13 @@ class System {
   /// them are evaluated by the same function.
   void effect_contacts(double dt);
   void compute_bonds(double dt);
+  /// The bond loop for the linear bond without dashpot or corrosion: acting bonds are gathered
+  /// into batches evaluated in SIMD lanes (bond_batch.hpp) and scattered back in bond order.
+  void batched_bonds(double dt);
+  void flush_bond_batch(double dt);
+  /// Logs bond k's failure (`res`: mode and stresses; `centre`: the bond's centre), books the
+  /// strain energy it released and marks it broken.
+  void break_bond(std::size_t k, const Vec3& centre, const BondResult& res, double dt, double released);
   /// Shrinks bond k by stress corrosion at stress sigma over dt (bond_effects.cpp).
   void corrode_bond(std::size_t k, double sigma, double dt);
   /// Dashpot force on j of bond k (viscous bond, bond_effects.cpp); books its dissipation.
@@ -332,6 +340,7 @@ class System {
   /// Rebuild count at which the drift reset the owned forces to the weight (-1: not reset).
   std::int64_t forces_reset_at_ = -1;
   std::unique_ptr<ContactBatch> batch_;      ///< gathered touching pairs (allocated once)
+  std::unique_ptr<BondBatch> bond_batch_;    ///< gathered acting bonds (allocated once)
   std::vector<std::uint32_t> touching_;     ///< scratch of touching_partners()
   std::vector<std::uint8_t> has_history_;   ///< per pair: shear or normal force may be nonzero
   std::int64_t history_flags_at_ = -1;      ///< rebuild count has_history_ is for

@@ -174,10 +174,11 @@ std::vector<unsigned char> free_pair_bytes(const ParallelBondLaw& law, const Par
 TEST(NonlinearBond, OffValuesAreTheLinearBondBitForBit) {
   ParallelBondLaw linear = plastic_law(0.0, 0.0);
   linear.tensile_strength = 1e12;
-  const auto reference = free_pair_bytes(linear, nullptr);
   const ParallelBondLaw on = plastic_law(sigma_y, h);
-  // Off by yield_stress 0 or hardening_ratio 1, with a plastic law elsewhere in the table.
-  EXPECT_EQ(free_pair_bytes(linear, &on), reference);
+  // With a plastic law in the table compute_bonds takes the per-bond loop; its linear bond is the
+  // reference. (Without one it takes the SIMD batch: TheBatchedLinearBondAgreesWithThePerBondLoop.)
+  const auto reference = free_pair_bytes(linear, &on);
+  // Off by yield_stress 0 or hardening_ratio 1.
   ParallelBondLaw elastic = linear;
   elastic.yield_stress = sigma_y;
   elastic.hardening_ratio = 1.0;
@@ -194,6 +195,24 @@ TEST(NonlinearBond, OffValuesAreTheLinearBondBitForBit) {
   high.yield_stress = 1e11;
   high.hardening_ratio = 0.5;
   EXPECT_EQ(free_pair_bytes(high, nullptr), reference);
+}
+
+TEST(NonlinearBond, TheBatchedLinearBondAgreesWithThePerBondLoop) {
+  ParallelBondLaw linear = plastic_law(0.0, 0.0);
+  linear.tensile_strength = 1e12;
+  const ParallelBondLaw on = plastic_law(sigma_y, h);
+  const auto per_bond = free_pair_bytes(linear, &on);
+  const auto batched = free_pair_bytes(linear, nullptr);
+  ASSERT_EQ(per_bond.size(), batched.size());
+  // The same formulas, contracted into fused multiply-adds in other places: after 3,000 steps the
+  // free pair's position, velocities and bond state agree to roundoff.
+  const std::size_t n = per_bond.size() / sizeof(double);
+  std::vector<double> a(n), b(n);
+  std::memcpy(a.data(), per_bond.data(), n * sizeof(double));
+  std::memcpy(b.data(), batched.data(), n * sizeof(double));
+  double largest = 0.0;
+  for (std::size_t q = 0; q < n; ++q) largest = std::max(largest, std::abs(a[q]));
+  for (std::size_t q = 0; q < n; ++q) EXPECT_NEAR(b[q], a[q], 1e-9 * std::max(std::abs(a[q]), 1e-6 * largest)) << q;
 }
 
 }  // namespace
