@@ -26,7 +26,7 @@ namespace {
 constexpr const char* usage_text =
     "usage:\n"
     "  ballast run SCENARIO.yaml [--set key.path=value]... [--output DIR] [--overwrite] [--quiet]\n"
-    "              [--restart RUN_DIR/snapshots/step_NNNNNNNNN [--branch]]\n"
+    "              [--restart RUN_DIR/snapshots/step_NNNNNNNNN [--branch]] [--stop-at-step N]\n"
     "  ballast check SCENARIO.yaml [--set key.path=value]...\n"
     "  ballast merge RUN_DIR [--overwrite]\n"
     "  ballast calibrate CALIBRATION.yaml [--output DIR] [--overwrite] [--quiet]\n"
@@ -47,6 +47,9 @@ constexpr const char* usage_text =
     "             the 1-vs-N-rank tolerance\n"
     "  --branch   with --restart: the snapshot may come from another scenario that agrees with\n"
     "             this one up to the stage it was written in (later stages may differ)\n"
+    "  --stop-at-step  stop when the run reaches step N (counted from the run's start, as the\n"
+    "             snapshot names count): the last snapshot is written there, as on SIGTERM, and\n"
+    "             the exit status is 0; --restart from it continues the same scenario\n"
     "  --overwrite  replace the files of an earlier run in the output directory (merge: earlier\n"
     "             merged files)\n"
     "  calibrate  searches the calibration file's scenario parameters to hit its measure targets;\n"
@@ -67,6 +70,20 @@ constexpr const char* usage_text =
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int) { stop_signal = 1; }
 
+/// A positive step count given on the command line.
+std::int64_t parse_step(const char* flag, const std::string& text) {
+  std::size_t used = 0;
+  long long n = 0;
+  try {
+    n = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || n <= 0)
+    throw std::invalid_argument(std::string(flag) + " needs a positive whole number of steps, not '" + text + "'");
+  return n;
+}
+
 /// Options shared by the sub-commands.
 struct Options {
   std::string scenario;
@@ -74,6 +91,7 @@ struct Options {
   std::string output;
   std::string restart;
   bool branch = false;
+  std::int64_t stop_at_step = -1;
   bool overwrite = false;
   bool quiet = false;
 };
@@ -92,6 +110,7 @@ Options parse_options(const std::vector<std::string>& args, bool allow_run_flags
     else if (allow_run_flags && a == "--overwrite") o.overwrite = true;
     else if (allow_run_flags && a == "--restart") o.restart = value("--restart");
     else if (allow_run_flags && a == "--branch") o.branch = true;
+    else if (allow_run_flags && a == "--stop-at-step") o.stop_at_step = parse_step("--stop-at-step", value("--stop-at-step"));
     else if (allow_run_flags && a == "--quiet") o.quiet = true;
     else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'\n" + usage_text);
     else if (o.scenario.empty()) o.scenario = a;
@@ -142,7 +161,12 @@ int run_run(const std::vector<std::string>& args) {
   req.branch = o.branch;
   if (o.branch && o.restart.empty()) throw std::invalid_argument("--branch needs --restart");
   req.stop_flag = &stop_signal;
+  req.stop_at_step = o.stop_at_step;
   const RunReport report = run_scenario(sc, req);
+  if (report.stopped_at_step) {
+    std::fprintf(stderr, "ballast: stopped at step %lld (--stop-at-step)\n", static_cast<long long>(report.step));
+    return 0;
+  }
   if (report.stopped) {
     std::fprintf(stderr, "ballast: stopped by signal at step %lld\n", static_cast<long long>(report.step));
     return 130;

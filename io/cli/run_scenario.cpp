@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace ballast::cli {
 namespace {
@@ -36,6 +37,20 @@ void share_metrics(const mpi::MpiReducer& world, std::vector<std::pair<std::stri
   world.broadcast(bytes);
   for (std::size_t k = 0; k < metrics.size(); ++k) std::memcpy(&metrics[k].second, bytes.data() + k * sizeof(double), sizeof(double));
 }
+
+/// Stops the run when it reaches a given step (--stop-at-step). Every rank sees the same step, so
+/// all stop together, and the runner then writes its last snapshot as on a stop signal.
+class StopAtStep final : public RunObserver {
+ public:
+  StopAtStep(ScenarioRunner& runner, std::int64_t step) : runner_(runner), step_(step) {}
+  void step_done(const System& system, const StageProgress&) override {
+    if (system.step >= step_) runner_.request_stop();
+  }
+
+ private:
+  ScenarioRunner& runner_;
+  std::int64_t step_;
+};
 
 }  // namespace
 
@@ -74,8 +89,12 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
   }
   if (world.any(!refused.empty())) throw std::runtime_error(world.rank() == 0 ? refused : "output directory refused by rank 0");
 
+  if (req.stop_at_step >= 0 && sc.output.snapshot_every <= 0)
+    throw std::invalid_argument(sc.source_file + ": --stop-at-step " + std::to_string(req.stop_at_step) +
+                                " leaves no state to continue from: set output.snapshot_every > 0");
   ScenarioRunner runner(sc, system);
   if (req.stop_flag != nullptr) runner.watch_stop_flag(req.stop_flag);
+  StopAtStep stop_at(runner, req.stop_at_step);
   io::RunOutput output(sc, dir, req.quiet);
   io::SnapshotWriter snapshots(sc, dir, req.overwrite, req.quiet);
   io::ObserverFanOut observers;
@@ -90,6 +109,8 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
     }
     observers.add(*probe);
   }
+  // Last, so that the other observers have seen the step the run stops at.
+  if (req.stop_at_step >= 0) observers.add(stop_at);
   std::int64_t first_step = system.step;  // where this process took the run up
   if (req.restart.empty()) {
     runner.prepare();
@@ -113,6 +134,9 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
     if (std::filesystem::exists(source_bodies))
       io::merge_body_records(system.body_records, io::read_body_table(source_bodies));
     first_step = system.step;
+    if (req.stop_at_step >= 0 && system.step >= req.stop_at_step)
+      throw std::invalid_argument("--stop-at-step " + std::to_string(req.stop_at_step) + ": the snapshot " +
+                                  req.restart + " is already at step " + std::to_string(system.step));
     if (world.rank() == 0 && !req.quiet)
       std::printf("restart: from %s at step %lld, stage %zu ('%s') after %lld of its steps\n", req.restart.c_str(),
                   static_cast<long long>(system.step), at.progress.index + 1, sc.stages[at.progress.index].name.c_str(),
@@ -151,6 +175,7 @@ RunReport run_scenario(const spec::Scenario& sc, const RunRequest& req) {
   }
   report.stopped = runner.stopped();
   report.step = system.step;
+  report.stopped_at_step = report.stopped && req.stop_at_step >= 0 && system.step == req.stop_at_step;
   return report;
 }
 

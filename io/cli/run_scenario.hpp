@@ -21,11 +21,15 @@ struct RunRequest {
   std::string restart;      ///< snapshot directory to continue from (empty: a fresh run)
   bool branch = false;      ///< the snapshot may come from a scenario that differs after its stage
   const volatile std::sig_atomic_t* stop_flag = nullptr;  ///< a signal handler's flag, or null
+  /// Stop once the run reaches this step (-1: run to the end), as a stop signal does: the last
+  /// snapshot is written there and the run continues from it with --restart.
+  std::int64_t stop_at_step = -1;
 };
 
 /// What a run reports, identical on every rank.
 struct RunReport {
-  bool stopped = false;           ///< stopped early by the stop flag
+  bool stopped = false;           ///< stopped early by the stop flag or at stop_at_step
+  bool stopped_at_step = false;   ///< stopped at RunRequest::stop_at_step
   std::int64_t step = 0;          ///< the step the run ended at
   bool measured = false;          ///< the scenario has a measure block
   bool measure_complete = false;  ///< its stage ran to the end

@@ -6,7 +6,12 @@
 #     measured 1e-13 here);
 #  2. a 2-rank run killed with SIGKILL while it runs keeps every complete snapshot readable, and
 #     the run continues from the last complete one;
-#  3. SIGTERM makes a 2-rank run write a final snapshot and exit cleanly, and it continues.
+#  3. SIGTERM makes a 2-rank run write a final snapshot and exit cleanly, and it continues;
+#  4. --stop-at-step stops a 2-rank run at that step with a snapshot there and status 0. Stopped at a
+#     scheduled snapshot's step and continued, it ends bit-identical to the uninterrupted run;
+#     stopped elsewhere, within the 1-vs-N tolerance (its extra neighbour rebuild may reorder sums;
+#     measured: identical there too).
+#     A stop step the snapshot has passed, or a run without snapshots, is refused by name.
 #   restart_faults.sh BALLAST_BINARY PYTHON SOURCE_DIR
 set -euo pipefail
 ballast=$1
@@ -109,4 +114,35 @@ grep -q "stopped by signal at step" "$scratch/term.out" || fail "no clean stop m
 final=$(sed -n 's/.*state written to \(.*\)$/\1/p' "$scratch/term.out" | tail -n 1)
 [ -f "$final/rank_0000.h5" ] && [ -f "$final/rank_0001.h5" ] || fail "final snapshot $final incomplete"
 continue_from "$final" "$scratch/after_term"
+
+# 4. --stop-at-step, against the uninterrupted 2-rank run of case 1 ($scratch/from2).
+for stop in 400 333; do
+  out=$scratch/stop$stop
+  status=0
+  "${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$out" --stop-at-step "$stop" >"$out.out" 2>&1 || status=$?
+  [ "$status" -eq 0 ] || fail "--stop-at-step $stop exited with status $status: $(tail -3 "$out.out")"
+  grep -q "stopped at step $stop (--stop-at-step)" "$out.out" || fail "--stop-at-step $stop: no stop message"
+  snap=$out/snapshots/$(printf 'step_%09d' "$stop")
+  [ -f "$snap/rank_0000.h5" ] && [ -f "$snap/rank_0001.h5" ] || fail "--stop-at-step $stop: no snapshot $snap"
+  [ ! -e "$out/snapshots/step_000000600" ] || fail "--stop-at-step $stop ran on to the end"
+  "${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$out.cont" --restart "$snap" --quiet >/dev/null
+  "$ballast" merge "$out.cont" >/dev/null
+  [ "$stop" -eq 400 ] && tol=1e-300 || tol=1e-8  # 1e-300: nothing but an exact match passes
+  compare "$scratch/from2/merged/step_000000600.h5" "$out.cont/merged/step_000000600.h5" "$tol" ||
+    fail "the continuation after --stop-at-step $stop"
+done
+status=0
+"${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/stop_passed" --restart "$scratch/stop400/snapshots/step_000000400" \
+  --stop-at-step 350 >"$scratch/stop_passed.out" 2>&1 || status=$?
+[ "$status" -ne 0 ] && grep -q "stop-at-step 350: the snapshot .* is already at step 400" "$scratch/stop_passed.out" ||
+  fail "a stop step before the snapshot's was not refused: $(tail -3 "$scratch/stop_passed.out")"
+status=0
+"${mpi[@]}" -np 2 "$ballast" run "$scenario" --output "$scratch/stop_nosnap" --set output.snapshot_every=0 \
+  --stop-at-step 100 >"$scratch/stop_nosnap.out" 2>&1 || status=$?
+[ "$status" -ne 0 ] && grep -q "leaves no state to continue from: set output.snapshot_every > 0" "$scratch/stop_nosnap.out" ||
+  fail "--stop-at-step without snapshots was not refused: $(tail -3 "$scratch/stop_nosnap.out")"
+status=0
+"$ballast" run "$scenario" --output "$scratch/stop_bad" --stop-at-step 12x >"$scratch/stop_bad.out" 2>&1 || status=$?
+[ "$status" -ne 0 ] && grep -q "needs a positive whole number of steps, not '12x'" "$scratch/stop_bad.out" ||
+  fail "a malformed --stop-at-step was not refused: $(tail -3 "$scratch/stop_bad.out")"
 echo "restart_faults: OK"
