@@ -16,6 +16,14 @@ constexpr double infinite_radius = std::numeric_limits<double>::infinity();
 
 bool translation_fixed(std::uint8_t fix) { return (fix & fix_translation) == fix_translation; }
 
+/// Whether bond k is evaluated on this rank: both spheres are known, this rank owns the lower ID,
+/// and the bond acts (intact, or broken with an incremental-contact overlap to cancel).
+bool bond_acts_here(const BondStore& bonds, std::size_t n_owned, std::size_t k) {
+  if (bonds.ia[k] < 0 || bonds.ib[k] < 0) return false;  // a broken pair that drifted apart
+  if (static_cast<std::size_t>(bonds.ia[k]) >= n_owned) return false;
+  return !bonds.broken[k] || bonds.section[k].overlap0 > 0.0;
+}
+
 /// Half kick of the components of sphere i that are not fixed.
 void kick_free_components(Particles& p, std::size_t i, double half) {
   const std::uint8_t fix = p.fixity[i];
@@ -402,9 +410,10 @@ const LinearContactLaw* System::batchable_contact_laws() {
 }
 
 void System::compute_contacts(double dt) {
-  // One plain linear law for every pair is evaluated in SIMD batches. The batches trust the list
-  // to hold only pairs a law evaluates, so a law table changed since the last build (forces
-  // wanted before the next step's rebuild) takes the per-pair checks of the scalar loop.
+  // Plain linear laws (each pair's stiffness and friction, shared dashpots) are evaluated in SIMD
+  // batches. The batches trust the list to hold only pairs a law evaluates, so a law table
+  // changed since the last build (forces wanted before the next step's rebuild) takes the
+  // per-pair checks of the scalar loop.
   if (const LinearContactLaw* dashpots = batchable_contact_laws(); dashpots != nullptr && exclusion_current()) {
     batched_contacts(dt, *dashpots);
     return;
@@ -682,18 +691,11 @@ void System::compute_bonds(double dt) {
     batched_bonds(dt);
     return;
   }
-  // Bond k is evaluated here if it acts (intact, or broken with an incremental-contact overlap
-  // to cancel), both spheres are known, and this rank owns the lower ID.
-  const auto evaluated = [&](std::size_t k) {
-    if (bonds.ia[k] < 0 || bonds.ib[k] < 0) return false;  // a broken pair that drifted apart
-    if (static_cast<std::size_t>(bonds.ia[k]) >= p.n_owned) return false;
-    return !bonds.broken[k] || bonds.section[k].overlap0 > 0.0;
-  };
   // Pass 1, the bond axes: one root and one division per bond, independent of one another, so
   // the core overlaps many bonds; in one loop they would head every bond's long chain.
   bond_axis_.resize(bonds.size());
   for (std::size_t k = 0; k < bonds.size(); ++k) {
-    if (!evaluated(k)) continue;
+    if (!bond_acts_here(bonds, p.n_owned, k)) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
     const auto j = static_cast<std::size_t>(bonds.ib[k]);
     const Vec3 d = domain.minimum_image(p.x[j] - p.x[i]);
@@ -702,7 +704,7 @@ void System::compute_bonds(double dt) {
   }
   // Pass 2, the bonds themselves.
   for (std::size_t k = 0; k < bonds.size(); ++k) {
-    if (!evaluated(k)) continue;
+    if (!bond_acts_here(bonds, p.n_owned, k)) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
     const auto j = static_cast<std::size_t>(bonds.ib[k]);
     const double overlap0 = bonds.section[k].overlap0;
@@ -757,14 +759,10 @@ void System::batched_bonds(double dt) {
   const Particles& p = particles;
   b.count = 0;
   for (std::size_t k = 0; k < bonds.size(); ++k) {
-    // As in compute_bonds: both spheres known, this rank owns the lower ID, and the bond acts
-    // (intact, or broken with an incremental-contact overlap to cancel).
-    if (bonds.ia[k] < 0 || bonds.ib[k] < 0) continue;
+    if (!bond_acts_here(bonds, p.n_owned, k)) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
-    if (i >= p.n_owned) continue;
-    const BondSection& s = bonds.section[k];
-    if (bonds.broken[k] && !(s.overlap0 > 0.0)) continue;
     const auto j = static_cast<std::size_t>(bonds.ib[k]);
+    const BondSection& s = bonds.section[k];
     const std::size_t c = b.count++;
     b.k[c] = static_cast<std::uint32_t>(k);
     const Vec3 d = domain.minimum_image(p.x[j] - p.x[i]);
@@ -814,7 +812,7 @@ void System::flush_bond_batch(double dt) {
     const Vec3 arm_j = arm_i - b.r[c] * nrm;
     if (b.failure[c] != 0.0) [[unlikely]] {
       BondResult res;
-      res.failure = b.failure[c] == 1.0 ? BondFailure::tension : BondFailure::shear;
+      res.failure = static_cast<BondFailure>(static_cast<int>(b.failure[c]));  // BondBatch::failure holds its value
       parallel_bond_stresses(s, st, res.sigma, res.tau);
       break_bond(k, p.x[i] + arm_i, res, dt, bond_strain_energy(s, st));
       continue;
