@@ -43,7 +43,7 @@ struct NonlinearBondParams {
 /// Elasto-plastic normal force after the increment vn dt (tension positive); updates st.up.
 inline double plastic_normal_force(const NonlinearBondParams& p, const BondSection& s, double fn, double vn,
                                    double dt, BondState& st) {
-  const double k = s.kn_area;
+  const double k = s.kn_area();
   const double trial = fn + k * vn * dt;
   st.un += vn * dt;
   const double hk = k * p.hardening_ratio / (1.0 - p.hardening_ratio);  // H, N/m
@@ -58,7 +58,7 @@ inline double plastic_normal_force(const NonlinearBondParams& p, const BondSecti
 /// Work into the plastic displacement from up0 to up1 along the yield surface |F - Q| = F_y,
 /// the integral of (H u_p +- F_y) du_p: dissipated plus stored in the hardening, J.
 inline double plastic_work(const NonlinearBondParams& p, const BondSection& s, double up0, double up1) {
-  const double hk = s.kn_area * p.hardening_ratio / (1.0 - p.hardening_ratio);
+  const double hk = s.kn_area() * p.hardening_ratio / (1.0 - p.hardening_ratio);
   return 0.5 * hk * (up1 * up1 - up0 * up0) + p.yield_stress * s.area() * std::abs(up1 - up0);
 }
 
@@ -75,8 +75,8 @@ inline double crack_closure_normal_force(const NonlinearBondParams& p, const Bon
   const double u0 = st.un;
   const double u1 = u0 + vn * dt;
   st.un = u1;
-  if (!(u0 < 0.0) && !(u1 < 0.0)) return fn + s.kn_area * vn * dt;  // tension: the linear bond
-  return fn + s.kn_area * (vn * dt + crack_closure_offset(p, length, u1) - crack_closure_offset(p, length, u0));
+  if (!(u0 < 0.0) && !(u1 < 0.0)) return fn + s.kn_area() * vn * dt;  // tension: the linear bond
+  return fn + s.kn_area() * (vn * dt + crack_closure_offset(p, length, u1) - crack_closure_offset(p, length, u0));
 }
 
 /// Strain energy of a crack-closure bond, J: bond_strain_energy() with the normal part replaced,
@@ -87,8 +87,8 @@ inline double crack_closure_strain_energy(const NonlinearBondParams& p, const Bo
   const double u = st.un;
   if (!(u < 0.0)) return all;
   const double uc = p.closure_strain * length;
-  const double normal = s.kn_area * (0.5 * u * u + p.crack_density * uc * (u - uc * std::expm1(u / uc)));
-  return all - 0.5 * st.fn * st.fn / s.kn_area + normal;
+  const double normal = s.kn_area() * (0.5 * u * u + p.crack_density * uc * (u - uc * std::expm1(u / uc)));
+  return all - 0.5 * st.fn * st.fn / s.kn_area() + normal;
 }
 
 }  // namespace ballast

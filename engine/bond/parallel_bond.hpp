@@ -50,8 +50,10 @@ struct ParallelBondLaw {
   }
 };
 
-/// Section and strength of one installed bond (copied per bond so strengths may vary), with the
-/// section constants the update needs precomputed (set them through make()).
+/// Section and strength of one installed bond (copied per bond so strengths may vary). The
+/// section constants the update needs (A, I, J and the stiffness products) are computed where
+/// they are used, not stored: the bond loop streams every bond's record each step, and seven
+/// stored constants were 56 of its 128 bytes.
 struct BondSection {
   double radius = 0.0;  ///< rbar, m
   double kn = 0.0;      ///< Pa/m
@@ -60,30 +62,27 @@ struct BondSection {
   double cohesion = 0.0;
   double tan_phi = 0.0;
   double beta = 1.0;
-  // Derived: A = pi rbar^2, I = pi rbar^4 / 4, J = pi rbar^4 / 2 and the stiffness products.
-  double kn_area = 0.0, ks_area = 0.0, ks_polar = 0.0, kn_inertia = 0.0;
-  double inv_area = 0.0, r_over_inertia = 0.0, r_over_polar = 0.0;
   // Incremental contact (ParallelBondLaw::incremental_contact): the overlap at installation and
   // the pair's contact stiffness; the bond cancels contact_kn min(overlap, overlap0), broken or not.
   double overlap0 = 0.0;    ///< m (0: absolute contact)
   double contact_kn = 0.0;  ///< N/m
 
+  // A = pi rbar^2, I = pi rbar^4 / 4, J = pi rbar^4 / 2. The SIMD batch (bond_batch.hpp) repeats
+  // these expressions operation for operation, so both loops see the same bits.
   [[nodiscard]] double area() const { return pi * radius * radius; }
   [[nodiscard]] double inertia() const { return 0.25 * pi * radius * radius * radius * radius; }
   [[nodiscard]] double polar() const { return 0.5 * pi * radius * radius * radius * radius; }
+  [[nodiscard]] double kn_area() const { return kn * area(); }
+  [[nodiscard]] double ks_area() const { return ks * area(); }
+  [[nodiscard]] double ks_polar() const { return ks * polar(); }
+  [[nodiscard]] double kn_inertia() const { return kn * inertia(); }
+  [[nodiscard]] double inv_area() const { return 1.0 / area(); }
+  [[nodiscard]] double r_over_inertia() const { return radius / inertia(); }
+  [[nodiscard]] double r_over_polar() const { return radius / polar(); }
 
-  /// A section with its derived constants.
   static BondSection make(double radius, double kn, double ks, double sigma_c, double cohesion,
                           double tan_phi, double beta) {
-    BondSection s{radius, kn, ks, sigma_c, cohesion, tan_phi, beta};
-    s.kn_area = kn * s.area();
-    s.ks_area = ks * s.area();
-    s.ks_polar = ks * s.polar();
-    s.kn_inertia = kn * s.inertia();
-    s.inv_area = 1.0 / s.area();
-    s.r_over_inertia = radius / s.inertia();
-    s.r_over_polar = radius / s.polar();
-    return s;
+    return BondSection{radius, kn, ks, sigma_c, cohesion, tan_phi, beta};
   }
 };
 
@@ -133,21 +132,21 @@ inline void rotate_into_plane(Vec3& v, const Vec3& n) {
 ///   shear    |Fs|/A + beta |Mt| rbar / J >= c - (fn/A) tan(phi),
 /// each as "the room left for the norm term is gone, or the squared norm term fills it".
 [[gnu::always_inline]] inline BondFailure parallel_bond_failure(const BondSection& s, const BondState& st) {
-  const double normal_stress = st.fn * s.inv_area;
+  const double normal_stress = st.fn * s.inv_area();
   const double tension_room = s.sigma_c - normal_stress;
-  const double bending = s.beta * s.r_over_inertia;
+  const double bending = s.beta * s.r_over_inertia();
   if (tension_room <= 0.0 || bending * bending * st.mb.squaredNorm() >= tension_room * tension_room)
     return BondFailure::tension;
-  const double shear_room = s.cohesion - normal_stress * s.tan_phi - s.beta * std::abs(st.mt) * s.r_over_polar;
-  if (shear_room <= 0.0 || st.fs.squaredNorm() * (s.inv_area * s.inv_area) >= shear_room * shear_room)
+  const double shear_room = s.cohesion - normal_stress * s.tan_phi - s.beta * std::abs(st.mt) * s.r_over_polar();
+  if (shear_room <= 0.0 || st.fs.squaredNorm() * (s.inv_area() * s.inv_area()) >= shear_room * shear_room)
     return BondFailure::shear;
   return BondFailure::none;
 }
 
 /// The peak normal and shear stresses on the bond's periphery, Pa (sigma, tau of the criteria).
 inline void parallel_bond_stresses(const BondSection& s, const BondState& st, double& sigma, double& tau) {
-  sigma = st.fn * s.inv_area + s.beta * st.mb.norm() * s.r_over_inertia;
-  tau = st.fs.norm() * s.inv_area + s.beta * std::abs(st.mt) * s.r_over_polar;
+  sigma = st.fn * s.inv_area() + s.beta * st.mb.norm() * s.r_over_inertia();
+  tau = st.fs.norm() * s.inv_area() + s.beta * std::abs(st.mt) * s.r_over_polar();
 }
 
 /// Advances the bond by one step from the relative velocity at the contact point `v_rel` and
@@ -168,9 +167,9 @@ template <class NormalUpdate>
   const Vec3 wb = w_rel - wn * n;
 
   st.fn = normal(st.fn, vn, dt, st);  // separating (vn > 0) builds tension
-  st.fs -= (s.ks_area * dt) * vt;
-  st.mt -= s.ks_polar * wn * dt;
-  st.mb -= (s.kn_inertia * dt) * wb;
+  st.fs -= (s.ks_area() * dt) * vt;
+  st.mt -= s.ks_polar() * wn * dt;
+  st.mb -= (s.kn_inertia() * dt) * wb;
 
   BondResult out;
   out.force = -st.fn * n + st.fs;
@@ -184,7 +183,7 @@ template <class NormalUpdate>
 [[gnu::always_inline]] inline BondResult evaluate_parallel_bond(const BondSection& s, const Vec3& n,
                                                                 const Vec3& v_rel, const Vec3& w_rel,
                                                                 double dt, BondState& st, bool stresses = true) {
-  const auto linear = [&s](double fn, double vn, double h, BondState&) { return fn + s.kn_area * vn * h; };
+  const auto linear = [&s](double fn, double vn, double h, BondState&) { return fn + s.kn_area() * vn * h; };
   return evaluate_parallel_bond_with(s, n, v_rel, w_rel, dt, st, linear, stresses);
 }
 

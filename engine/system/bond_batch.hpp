@@ -30,10 +30,9 @@ struct BondBatch {
   alignas(64) double vjx[capacity], vjy[capacity], vjz[capacity];
   alignas(64) double wix[capacity], wiy[capacity], wiz[capacity];
   alignas(64) double wjx[capacity], wjy[capacity], wjz[capacity];
-  // The section's constants (BondSection).
-  alignas(64) double kn_area[capacity], ks_area[capacity], ks_polar[capacity], kn_inertia[capacity];
-  alignas(64) double inv_area[capacity], sigma_c[capacity], cohesion[capacity], tan_phi[capacity];
-  alignas(64) double beta[capacity], r_over_inertia[capacity], r_over_polar[capacity];
+  // The section (BondSection): its constants are computed in the lanes.
+  alignas(64) double radius[capacity], kn[capacity], ks[capacity];
+  alignas(64) double sigma_c[capacity], cohesion[capacity], tan_phi[capacity], beta[capacity];
   // State in and out (BondState).
   alignas(64) double fn[capacity], fsx[capacity], fsy[capacity], fsz[capacity];
   alignas(64) double mt[capacity], mbx[capacity], mby[capacity], mbz[capacity];
@@ -44,7 +43,8 @@ struct BondBatch {
   alignas(64) double mx[capacity], my[capacity], mz[capacity];
   alignas(64) double failure[capacity];
 
-  /// Makes the padding lanes a harmless bond (unit offset, unit radii, at rest, unit section).
+  /// Makes the padding lanes a harmless bond (unit offset, unit radii, at rest, unit section, no
+/// moment terms in the strength).
   void pad() {
     for (std::size_t c = count; c < capacity; ++c) {
       dx[c] = 1.0;
@@ -52,9 +52,8 @@ struct BondBatch {
       ri[c] = rj[c] = 0.5;
       vix[c] = viy[c] = viz[c] = vjx[c] = vjy[c] = vjz[c] = 0.0;
       wix[c] = wiy[c] = wiz[c] = wjx[c] = wjy[c] = wjz[c] = 0.0;
-      kn_area[c] = ks_area[c] = ks_polar[c] = kn_inertia[c] = 1.0;
-      inv_area[c] = sigma_c[c] = cohesion[c] = 1.0;
-      tan_phi[c] = beta[c] = r_over_inertia[c] = r_over_polar[c] = 0.0;
+      radius[c] = kn[c] = ks[c] = sigma_c[c] = cohesion[c] = 1.0;
+      tan_phi[c] = beta[c] = 0.0;
       fn[c] = fsx[c] = fsy[c] = fsz[c] = mt[c] = mbx[c] = mby[c] = mbz[c] = 0.0;
     }
   }
@@ -120,26 +119,32 @@ inline void evaluate_parallel_bond_batch(double dt, BondBatch& b) {
     const Lanes wn = qx * nx + qy * ny + qz * nz;
     const Lanes wbx = qx - wn * nx, wby = qy - wn * ny, wbz = qz - wn * nz;
 
-    const Lanes fn = load(b.fn + c) + load(b.kn_area + c) * vn * dt;  // separating (vn > 0) builds tension
-    const Lanes ks_dt = load(b.ks_area + c) * dt;
+    // The section's constants, in BondSection's expressions operation for operation.
+    const Lanes rbar = load(b.radius + c), kn = load(b.kn + c), ks = load(b.ks + c);
+    const Lanes area = pi * rbar * rbar;
+    const Lanes inertia = (0.25 * pi) * rbar * rbar * rbar * rbar;
+    const Lanes polar = (0.5 * pi) * rbar * rbar * rbar * rbar;
+
+    const Lanes fn = load(b.fn + c) + (kn * area) * vn * dt;  // separating (vn > 0) builds tension
+    const Lanes ks_dt = (ks * area) * dt;
     fsx -= ks_dt * vtx;
     fsy -= ks_dt * vty;
     fsz -= ks_dt * vtz;
-    const Lanes mt = load(b.mt + c) - load(b.ks_polar + c) * wn * dt;
-    const Lanes kb_dt = load(b.kn_inertia + c) * dt;
+    const Lanes mt = load(b.mt + c) - (ks * polar) * wn * dt;
+    const Lanes kb_dt = (kn * inertia) * dt;
     mbx -= kb_dt * wbx;
     mby -= kb_dt * wby;
     mbz -= kb_dt * wbz;
 
     // Strength, tension before shear, without square roots (parallel_bond_failure).
-    const Lanes inv_area = load(b.inv_area + c), beta = load(b.beta + c);
+    const Lanes inv_area = 1.0 / area, beta = load(b.beta + c);
     const Lanes normal_stress = fn * inv_area;
     const Lanes tension_room = load(b.sigma_c + c) - normal_stress;
-    const Lanes bending = beta * load(b.r_over_inertia + c);
+    const Lanes bending = beta * (rbar / inertia);
     const Lanes mb2 = mbx * mbx + mby * mby + mbz * mbz;
     const auto tension = (tension_room <= 0.0) || (bending * bending * mb2 >= tension_room * tension_room);
     const Lanes shear_room =
-        load(b.cohesion + c) - normal_stress * load(b.tan_phi + c) - beta * stdx::abs(mt) * load(b.r_over_polar + c);
+        load(b.cohesion + c) - normal_stress * load(b.tan_phi + c) - beta * stdx::abs(mt) * (rbar / polar);
     const Lanes fs2 = fsx * fsx + fsy * fsy + fsz * fsz;
     const auto shear = (shear_room <= 0.0) || (fs2 * (inv_area * inv_area) >= shear_room * shear_room);
 

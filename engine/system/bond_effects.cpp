@@ -21,7 +21,7 @@ void System::corrode_bond(std::size_t k, double sigma, double dt) {
   // A vanished section keeps a tiny radius: its stress then exceeds any strength and the next
   // step breaks it through the ordinary strength check (and the break log).
   const double radius = r > 0.0 ? r : 1e-6 * s.radius;
-  s = BondSection::make(radius, s.kn, s.ks, s.sigma_c, s.cohesion, s.tan_phi, s.beta);
+  s.radius = radius;  // the section's constants follow from the radius
 }
 
 Vec3 System::bond_dashpot(std::size_t k, const Vec3& n, const Vec3& v_rel, double dt) {
@@ -36,8 +36,8 @@ Vec3 System::bond_dashpot(std::size_t k, const Vec3& n, const Vec3& v_rel, doubl
   const double m = effective_mass(contact_inv_mass_[i] + contact_inv_mass_[j], i, j);
   const double vn = v_rel.dot(n);
   const Vec3 vt = v_rel - vn * n;
-  const double cn = critical_part(law->damping_normal, m, s.kn_area);
-  const double cs = critical_part(law->damping_shear, m, s.ks_area);
+  const double cn = critical_part(law->damping_normal, m, s.kn_area());
+  const double cs = critical_part(law->damping_shear, m, s.ks_area());
   const Vec3 f = -cn * vn * n - cs * vt;
   energy.dashpot -= f.dot(v_rel) * dt;
   return f;

@@ -755,10 +755,29 @@ void System::break_bond(std::size_t k, const Vec3& centre, const BondResult& res
 }
 
 void System::batched_bonds(double dt) {
+  constexpr std::size_t prefetch_ahead = 8;
   BondBatch& b = *bond_batch_;
   const Particles& p = particles;
   b.count = 0;
-  for (std::size_t k = 0; k < bonds.size(); ++k) {
+  const std::size_t n = bonds.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    // The loads that stall this loop are the first touches of a bond's record and of sphere j:
+    // ask for those of the bond eight ahead.
+    if (k + prefetch_ahead < n) {
+      const std::size_t q = k + prefetch_ahead;
+      // A record may straddle two cache lines: touch its first and its last byte.
+      const auto* section = reinterpret_cast<const char*>(bonds.section.data() + q);
+      const auto* state = reinterpret_cast<const char*>(bonds.state.data() + q);
+      __builtin_prefetch(section);
+      __builtin_prefetch(section + sizeof(BondSection) - 1);
+      __builtin_prefetch(state);
+      __builtin_prefetch(state + sizeof(BondState) - 1);
+      if (const std::int64_t jq = bonds.ib[q]; jq >= 0) {
+        __builtin_prefetch(&p.x[static_cast<std::size_t>(jq)]);
+        __builtin_prefetch(&p.v[static_cast<std::size_t>(jq)]);
+        __builtin_prefetch(&p.w[static_cast<std::size_t>(jq)]);
+      }
+    }
     if (!bond_acts_here(bonds, p.n_owned, k)) continue;
     const auto i = static_cast<std::size_t>(bonds.ia[k]);
     const auto j = static_cast<std::size_t>(bonds.ib[k]);
@@ -772,9 +791,8 @@ void System::batched_bonds(double dt) {
     b.vjx[c] = p.v[j][0], b.vjy[c] = p.v[j][1], b.vjz[c] = p.v[j][2];
     b.wix[c] = p.w[i][0], b.wiy[c] = p.w[i][1], b.wiz[c] = p.w[i][2];
     b.wjx[c] = p.w[j][0], b.wjy[c] = p.w[j][1], b.wjz[c] = p.w[j][2];
-    b.kn_area[c] = s.kn_area, b.ks_area[c] = s.ks_area, b.ks_polar[c] = s.ks_polar, b.kn_inertia[c] = s.kn_inertia;
-    b.inv_area[c] = s.inv_area, b.sigma_c[c] = s.sigma_c, b.cohesion[c] = s.cohesion, b.tan_phi[c] = s.tan_phi;
-    b.beta[c] = s.beta, b.r_over_inertia[c] = s.r_over_inertia, b.r_over_polar[c] = s.r_over_polar;
+    b.radius[c] = s.radius, b.kn[c] = s.kn, b.ks[c] = s.ks;
+    b.sigma_c[c] = s.sigma_c, b.cohesion[c] = s.cohesion, b.tan_phi[c] = s.tan_phi, b.beta[c] = s.beta;
     const BondState& st = bonds.state[k];
     b.fn[c] = st.fn, b.fsx[c] = st.fs[0], b.fsy[c] = st.fs[1], b.fsz[c] = st.fs[2];
     b.mt[c] = st.mt, b.mbx[c] = st.mb[0], b.mby[c] = st.mb[1], b.mbz[c] = st.mb[2];

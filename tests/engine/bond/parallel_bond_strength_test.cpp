@@ -29,8 +29,8 @@ TEST(ParallelBondStrength, SquaredCheckMatchesTheCriteria) {
     // Each stress term up to ~1.5 strengths, any sign, in the contact plane (no rotation).
     st.fn = 1.5 * sigma_c * s.area() * u(rng);
     st.fs = 1.5 * cohesion * s.area() * (u(rng) * t1 + u(rng) * t2) / std::sqrt(2.0);
-    st.mt = 1.5 * cohesion / (beta * s.r_over_polar) * u(rng);
-    st.mb = 1.5 * sigma_c / (beta * s.r_over_inertia) * (u(rng) * t1 + u(rng) * t2) / std::sqrt(2.0);
+    st.mt = 1.5 * cohesion / (beta * s.r_over_polar()) * u(rng);
+    st.mb = 1.5 * sigma_c / (beta * s.r_over_inertia()) * (u(rng) * t1 + u(rng) * t2) / std::sqrt(2.0);
     const BondResult r = evaluate_parallel_bond(s, n, Vec3::Zero(), Vec3::Zero(), 1e-6, st);
     const double sigma = st.fn / (pi * rbar * rbar) + beta * st.mb.norm() * rbar / (0.25 * pi * std::pow(rbar, 4));
     const double tau = st.fs.norm() / (pi * rbar * rbar) + beta * std::abs(st.mt) * rbar / (0.5 * pi * std::pow(rbar, 4));
@@ -40,7 +40,7 @@ TEST(ParallelBondStrength, SquaredCheckMatchesTheCriteria) {
     if (sigma >= sigma_c) {
       ASSERT_EQ(r.failure, BondFailure::tension) << "k " << k;
       ++tension;
-      if (st.fn * s.inv_area < sigma_c) ++bending_decided;
+      if (st.fn * s.inv_area() < sigma_c) ++bending_decided;
     } else if (tau >= shear_strength) {
       ASSERT_EQ(r.failure, BondFailure::shear) << "k " << k;
       ++shear;

@@ -73,9 +73,8 @@ TEST(BondBatchTest, MatchesTheScalarBondEntryByEntry) {
     b.wix[c] = e.wi[0], b.wiy[c] = e.wi[1], b.wiz[c] = e.wi[2];
     b.wjx[c] = e.wj[0], b.wjy[c] = e.wj[1], b.wjz[c] = e.wj[2];
     const BondSection& s = e.s;
-    b.kn_area[c] = s.kn_area, b.ks_area[c] = s.ks_area, b.ks_polar[c] = s.ks_polar, b.kn_inertia[c] = s.kn_inertia;
-    b.inv_area[c] = s.inv_area, b.sigma_c[c] = s.sigma_c, b.cohesion[c] = s.cohesion, b.tan_phi[c] = s.tan_phi;
-    b.beta[c] = s.beta, b.r_over_inertia[c] = s.r_over_inertia, b.r_over_polar[c] = s.r_over_polar;
+    b.radius[c] = s.radius, b.kn[c] = s.kn, b.ks[c] = s.ks;
+    b.sigma_c[c] = s.sigma_c, b.cohesion[c] = s.cohesion, b.tan_phi[c] = s.tan_phi, b.beta[c] = s.beta;
     b.fn[c] = e.st.fn, b.fsx[c] = e.st.fs[0], b.fsy[c] = e.st.fs[1], b.fsz[c] = e.st.fs[2];
     b.mt[c] = e.st.mt, b.mbx[c] = e.st.mb[0], b.mby[c] = e.st.mb[1], b.mbz[c] = e.st.mb[2];
   }
