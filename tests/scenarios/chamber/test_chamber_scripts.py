@@ -19,6 +19,7 @@ sys.path.insert(0, str(CHAMBER))
 import chamber_summary  # noqa: E402
 import cycle_envelope  # noqa: E402
 import geocell_tear  # noqa: E402
+import wall_contacts  # noqa: E402
 
 
 def waveform(s):
@@ -202,6 +203,42 @@ class GeocellTearTest(unittest.TestCase):
             self.assertIn("step 2010: u 0.100", text)
             # Break sites lie 3 mm from the near stone's surface at best; the median site is further.
             self.assertIn("inside a stone 0 %", text)
+
+
+class WallContactsTest(unittest.TestCase):
+    def test_the_cell_list_finds_the_pairs_brute_force_finds(self):
+        rng = np.random.default_rng(3)
+        xa, xb = rng.uniform(0, 0.1, (300, 3)), rng.uniform(0, 0.1, (200, 3))
+        i, j, d = wall_contacts.pairs_within(xa, xb, 0.012)
+        dist = np.linalg.norm(xa[:, None, :] - xb[None, :, :], axis=2)
+        self.assertEqual(sorted(zip(i.tolist(), j.tolist())), sorted(zip(*np.nonzero(dist < 0.012))))
+        np.testing.assert_allclose(d, dist[i, j])
+
+    def test_overlaps_and_forces_of_a_stone_on_the_wall_and_between_stones(self):
+        # A 1 mm wall sphere with a 10 mm stone sphere 0.5 mm into it; stones of bodies 2 and 3
+        # overlapping by 0.1 mm; a mate of body 3 deep inside its neighbour (not a contact).
+        import h5py
+        pos = [[0, 0, 0.1], [0.0105, 0, 0.1], [0.1, 0, 0.1], [0.1199, 0, 0.1], [0.1199, 0.015, 0.1]]
+        with tempfile.TemporaryDirectory() as run:
+            run = pathlib.Path(run)
+            with h5py.File(run / "rank_0000.h5", "w") as f:
+                f.attrs["step"] = 500
+                f["spheres/position"] = np.array(pos)
+                f["spheres/radius"] = np.array([1e-3] + [10e-3] * 4)
+                f["spheres/material"] = np.array([1, 0, 0, 0, 0], dtype=np.int32)
+                f["spheres/body"] = np.array([0, 1, 2, 3, 3])
+                f["scenario/text"] = np.array([b"materials:\n  - {name: ballast}\n  - {name: geocell_wall}\n"])
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                wall_contacts.main([str(run)])
+            text = out.getvalue()
+        self.assertIn("stone-wall contacts: 1, 1 stone spheres on 1 wall spheres", text)
+        self.assertIn("overlap 50 / 90 / 99 / 100 %: 0.50 / 0.50 / 0.50 / 0.50 mm = 0.50 / 0.50", text)
+        self.assertIn("deeper than the wall sphere's radius: 0.0 %", text)
+        # k = pi (1 mm)^2 1.5e6 Pa / 11 mm = 428.4 N/m, times 0.5 mm.
+        self.assertIn("force per contact 50 / 90 / 99 / 100 %: 0.214 /", text)
+        # k = pi (10 mm)^2 1.2e9 Pa / 20 mm = 1.885e7 N/m, times 0.1 mm; the mates do not count.
+        self.assertIn("stone-stone contacts (different bodies): 1, force 50 / 90 / 99 / 100 %: 1.88e+03", text)
 
 
 if __name__ == "__main__":
