@@ -14,8 +14,10 @@ peaks, the raw 2-98 % range, the fit's rms residual and the settlement; then a s
 second half of the cycles, with the 95th-percentile sleeper speed.
 
 A run continued by restarts lives in several directories: give them in order, the one holding the
-stage's start first. Their rows join by step (a later piece's rows from after the last step so
-far), and the settlement comes from the sleeper's travel, so --frequency is needed.
+stage's start first. Their rows join by step: a later piece replaces the earlier ones' rows from
+its own first step on, since a continuation starts at its checkpoint, which may lie before the
+step where the earlier piece stopped. The settlement comes from the sleeper's travel, so
+--frequency is needed.
 """
 import argparse
 import csv
@@ -49,9 +51,10 @@ def main():
     args = ap.parse_args()
     rows = []
     for piece in args.run_dir:
-        last = int(rows[-1]["step"]) if rows else -1
-        rows += [r for r in csv.DictReader(open(os.path.join(piece, "timeseries.csv")))
-                 if r["stage"] == args.stage and int(r["step"]) > last]
+        new = [r for r in csv.DictReader(open(os.path.join(piece, "timeseries.csv"))) if r["stage"] == args.stage]
+        if new:
+            first = int(new[0]["step"])
+            rows = [r for r in rows if int(r["step"]) < first] + new
     name = " + ".join(args.run_dir)
     if len(rows) < 2:
         raise SystemExit(f"{name}: no rows in stage '{args.stage}' in timeseries.csv")

@@ -112,6 +112,26 @@ class CycleEnvelopeTest(unittest.TestCase):
 
             whole = table(["whole"], ["--frequency", "50"])
             self.assertEqual(table(["a", "b"], ["--frequency", "50"]), whole)
+            # A piece that ran on past the checkpoint its continuation started from (here to row
+            # 160, continued from row 130 on another trajectory, with 20 % more force): from row
+            # 130 on the continuation counts, so cycle 2 is fitted to its rows 130-160.
+            def other(k):
+                r = row(k)
+                r[3] *= 1.2
+                r[6] *= 1.2
+                return r
+            more = {"a2": [[0, 0.0, "prep", 0, 0, 0, 0]] + [row(k) for k in range(1, 161)],
+                    "b2": [other(k) for k in range(130, cycles * rows_per_cycle + 1)],
+                    "whole2": [row(k) for k in range(1, 130)] + [other(k) for k in range(130, cycles * rows_per_cycle + 1)]}
+            for name, rows in more.items():
+                (tmp / name).mkdir()
+                with open(tmp / name / "timeseries.csv", "w", newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(header)
+                    w.writerows(rows)
+            joined = table(["a2", "b2"], ["--frequency", "50"])
+            self.assertEqual(joined, table(["whole2"], ["--frequency", "50"]))
+            self.assertNotEqual(joined, whole)
             self.assertAlmostEqual(float(whole[3].split()[-1]), 3.0)  # N = 3: 3 mm
             with self.assertRaises(SystemExit) as stop:
                 table(["a", "b"], [])
