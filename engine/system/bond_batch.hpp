@@ -44,7 +44,7 @@ struct BondBatch {
   alignas(64) double failure[capacity];
 
   /// Makes the padding lanes a harmless bond (unit offset, unit radii, at rest, unit section, no
-/// moment terms in the strength).
+  /// moment terms in the strength).
   void pad() {
     for (std::size_t c = count; c < capacity; ++c) {
       dx[c] = 1.0;
