@@ -87,17 +87,19 @@ class CycleEnvelopeTest(unittest.TestCase):
                 down = math.floor(k / rows_per_cycle + 0.25 + 1e-9)
                 return [k, t, "cyclic", kpa * 1e3 * area, -1e-3 * down, 0.1, -kpa * 1e3]
 
+            def write_pieces(pieces):
+                for name, rows in pieces.items():
+                    (tmp / name).mkdir()
+                    with open(tmp / name / "timeseries.csv", "w", newline="") as f:
+                        w = csv.writer(f)
+                        w.writerow(header)
+                        w.writerows(rows)
+
             # The whole run, and the same run stopped at row 130 and restarted: the restart writes
             # its first row again, and the first piece has a preparation stage before the cycles.
-            pieces = {"whole": [row(k) for k in range(1, cycles * rows_per_cycle + 1)],
-                      "a": [[0, 0.0, "prep", 0, 0, 0, 0]] + [row(k) for k in range(1, 131)],
-                      "b": [row(k) for k in range(130, cycles * rows_per_cycle + 1)]}
-            for name, rows in pieces.items():
-                (tmp / name).mkdir()
-                with open(tmp / name / "timeseries.csv", "w", newline="") as f:
-                    w = csv.writer(f)
-                    w.writerow(header)
-                    w.writerows(rows)
+            write_pieces({"whole": [row(k) for k in range(1, cycles * rows_per_cycle + 1)],
+                          "a": [[0, 0.0, "prep", 0, 0, 0, 0]] + [row(k) for k in range(1, 131)],
+                          "b": [row(k) for k in range(130, cycles * rows_per_cycle + 1)]})
 
             def table(dirs, extra):
                 out = io.StringIO()
@@ -120,15 +122,9 @@ class CycleEnvelopeTest(unittest.TestCase):
                 r[3] *= 1.2
                 r[6] *= 1.2
                 return r
-            more = {"a2": [[0, 0.0, "prep", 0, 0, 0, 0]] + [row(k) for k in range(1, 161)],
-                    "b2": [other(k) for k in range(130, cycles * rows_per_cycle + 1)],
-                    "whole2": [row(k) for k in range(1, 130)] + [other(k) for k in range(130, cycles * rows_per_cycle + 1)]}
-            for name, rows in more.items():
-                (tmp / name).mkdir()
-                with open(tmp / name / "timeseries.csv", "w", newline="") as f:
-                    w = csv.writer(f)
-                    w.writerow(header)
-                    w.writerows(rows)
+            write_pieces({"a2": [[0, 0.0, "prep", 0, 0, 0, 0]] + [row(k) for k in range(1, 161)],
+                          "b2": [other(k) for k in range(130, cycles * rows_per_cycle + 1)],
+                          "whole2": [row(k) for k in range(1, 130)] + [other(k) for k in range(130, cycles * rows_per_cycle + 1)]})
             joined = table(["a2", "b2"], ["--frequency", "50"])
             self.assertEqual(joined, table(["whole2"], ["--frequency", "50"]))
             self.assertNotEqual(joined, whole)
