@@ -53,8 +53,11 @@ std::int64_t System::install_bonds() {
           law->radius_multiplier * std::min(p.radius[i], p.radius[j]), law->normal_stiffness(p.radius[i], p.radius[j]),
           law->shear_stiffness(p.radius[i], p.radius[j]), law->tensile_strength, law->cohesion,
           std::tan(law->friction_angle), law->moment_factor);
+      // Only a contact that acts on this pair has an overlap force to cancel: under same_body: false
+      // mates of one cluster never touch, and cancelling would pull the bond apart.
       const LinearContactLaw* contact = laws.contact(p.material[i], p.material[j]);
-      if (law->incremental_contact && gap < 0.0 && contact != nullptr) {
+      const bool touches = contact != nullptr && (contact->same_body || p.body[i] < 0 || p.body[i] != p.body[j]);
+      if (law->incremental_contact && gap < 0.0 && touches) {
         s.overlap0 = -gap;
         s.contact_kn = contact->normal_stiffness(p.radius[i], p.radius[j]);
       }

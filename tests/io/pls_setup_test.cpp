@@ -149,16 +149,17 @@ TEST(PlsSetup, RestPoseTurnsTheShortestAxisVertical) {
 // with an absolute contact the overlap pushes them apart until the bond carries
 // kbar A u = k_contact (delta - u), i.e. sigma = E*_bar/L * delta * E*/(E* + E*_bar) = 33 MPa,
 // twice the strength; with the incremental contact the bonded overlap carries no force.
-std::string overlap_scenario(bool incremental) {
+std::string overlap_scenario(bool incremental, bool same_body = true) {
   return "name: overlap\ndomain: {lo: [-0.05, -0.05, -0.05], hi: [0.05, 0.05, 0.05]}\n"
          "materials: [{name: b, density: 2500}]\n"
-         "contacts: [{materials: [b, b], emod: 1.2e9, friction: 0.3}]\n"
+         "contacts: [{materials: [b, b], emod: 1.2e9, friction: 0.3, same_body: " +
+         std::string(same_body ? "true" : "false") + "}]\n"
          "bonds: [{materials: [b, b], gap: 2.0e-8, emod: 1.2e8, tensile_strength: 1.7e7, cohesion: 1.65e7,\n"
          "         friction_angle_deg: 55, same_body_only: false, incremental_contact: " +
          std::string(incremental ? "true" : "false") +
          "}]\n"
-         "particles: [{type: explicit, material: b, spheres: [{position: [0, 0, 0], radius: 0.005},\n"
-         "            {position: [0.007, 0, 0], radius: 0.005}]}]\n"
+         "particles: [{type: explicit, material: b, spheres: [{position: [0, 0, 0], radius: 0.005, body: 0},\n"
+         "            {position: [0.007, 0, 0], radius: 0.005, body: 0}]}]\n"
          "stages: [{name: bond, steps: 1, install_bonds: true}, {name: run, steps: 20000}]\n";
 }
 
@@ -181,6 +182,24 @@ TEST(PlsSetup, IncrementalContactHoldsABondedOverlap) {
       EXPECT_GT(gap, -0.003 + 1e-4) << "the absolute contact pushed the pair apart";
     }
   }
+}
+
+// Under same_body: false the two mates never touch, so there is no overlap force to cancel: the
+// incremental option must leave the pair alone instead of pulling the bond apart (it burst every
+// bond of the point-load lumps before).
+TEST(PlsSetup, IncrementalContactIsIdleWhereMatesDoNotTouch) {
+  const spec::Scenario sc = parse_scenario(overlap_scenario(true, false), "overlap.yaml");
+  System sys;
+  build_system(sc, sys);
+  ScenarioRunner runner(sc, sys);
+  runner.prepare();
+  RunObserver quiet;
+  runner.run(quiet);
+  ASSERT_EQ(sys.bonds.size(), 1u);
+  EXPECT_EQ(sys.bonds.section[0].overlap0, 0.0);
+  EXPECT_EQ(sys.bonds.broken_total(), 0u);
+  const double gap = (sys.particles.x[1] - sys.particles.x[0]).norm() - 0.01;
+  EXPECT_NEAR(gap, -0.003, 1e-9) << "nothing acts on the bonded pair at rest";
 }
 
 
