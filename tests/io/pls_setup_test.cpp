@@ -163,17 +163,22 @@ std::string overlap_scenario(bool incremental, bool same_body = true) {
          "stages: [{name: bond, steps: 1, install_bonds: true}, {name: run, steps: 20000}]\n";
 }
 
+// Runs the two-sphere scenario to its end; returns the pair's surface gap (negative: overlap).
+double run_overlap(bool incremental, bool same_body, System& sys) {
+  const spec::Scenario sc = parse_scenario(overlap_scenario(incremental, same_body), "overlap.yaml");
+  build_system(sc, sys);
+  ScenarioRunner runner(sc, sys);
+  runner.prepare();
+  RunObserver quiet;
+  runner.run(quiet);
+  return (sys.particles.x[1] - sys.particles.x[0]).norm() - 0.01;
+}
+
 TEST(PlsSetup, IncrementalContactHoldsABondedOverlap) {
   for (const bool incremental : {false, true}) {
-    const spec::Scenario sc = parse_scenario(overlap_scenario(incremental), "overlap.yaml");
     System sys;
-    build_system(sc, sys);
-    ScenarioRunner runner(sc, sys);
-    runner.prepare();
-    RunObserver quiet;
-    runner.run(quiet);
+    const double gap = run_overlap(incremental, true, sys);
     ASSERT_EQ(sys.bonds.size(), 1u);
-    const double gap = (sys.particles.x[1] - sys.particles.x[0]).norm() - 0.01;
     if (incremental) {
       EXPECT_EQ(sys.bonds.broken_total(), 0u);
       EXPECT_NEAR(gap, -0.003, 1e-9) << "the overlap stays: no force acts on the pair";
@@ -188,17 +193,11 @@ TEST(PlsSetup, IncrementalContactHoldsABondedOverlap) {
 // incremental option must leave the pair alone instead of pulling the bond apart (it burst every
 // bond of the point-load lumps before).
 TEST(PlsSetup, IncrementalContactIsIdleWhereMatesDoNotTouch) {
-  const spec::Scenario sc = parse_scenario(overlap_scenario(true, false), "overlap.yaml");
   System sys;
-  build_system(sc, sys);
-  ScenarioRunner runner(sc, sys);
-  runner.prepare();
-  RunObserver quiet;
-  runner.run(quiet);
+  const double gap = run_overlap(true, false, sys);
   ASSERT_EQ(sys.bonds.size(), 1u);
   EXPECT_EQ(sys.bonds.section[0].overlap0, 0.0);
   EXPECT_EQ(sys.bonds.broken_total(), 0u);
-  const double gap = (sys.particles.x[1] - sys.particles.x[0]).norm() - 0.01;
   EXPECT_NEAR(gap, -0.003, 1e-9) << "nothing acts on the bonded pair at rest";
 }
 
