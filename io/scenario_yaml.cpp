@@ -809,10 +809,38 @@ void read_stage_groups(const MapReader& m, Names& names, spec::Stage& st) {
   }
 }
 
-spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
+// A stage's change of a top-level contact law: what a law can take while the run goes on.
+spec::ContactChange read_contact_change(const MapReader& m, const Names& names, const spec::Scenario& s,
+                                        std::vector<std::pair<std::string, std::string>>& seen) {
+  m.allow({"materials", "friction", "emod"}, "a stage's contact change");
+  spec::ContactChange c;
+  std::tie(c.material_a, c.material_b) = read_material_pair(m, names);
+  check_unique_pair(m, seen, {c.material_a, c.material_b});
+  const auto same_pair = [&](const auto& k) {
+    return (k.material_a == c.material_a && k.material_b == c.material_b) ||
+           (k.material_a == c.material_b && k.material_b == c.material_a);
+  };
+  const auto law = std::find_if(s.contacts.begin(), s.contacts.end(), same_pair);
+  if (law == s.contacts.end())
+    m.fail("materials", "the top-level contacts have no law for [" + c.material_a + ", " + c.material_b +
+                            "] to change");
+  if (!m.has("friction") && !m.has("emod")) m.fail("", "a contact change needs friction, emod or both");
+  c.friction = m.opt_number("friction", Range::non_negative, "");
+  c.emod = m.opt_number("emod", Range::positive, "Pa");
+  if (c.emod && (!law->emod || law->model != spec::Contact::Model::linear))
+    m.fail("emod", "the top-level law for this pair is not a linear law given by emod");
+  // An incremental contact cancels the bonded overlap at the stiffness it was installed with.
+  if (c.emod && std::any_of(s.bonds.begin(), s.bonds.end(), [&](const spec::Bond& b) { return same_pair(b) && b.incremental_contact; }))
+    m.fail("emod", "this pair's bonds use incremental_contact, which keeps the contact stiffness of their installation");
+  return c;
+}
+
+spec::Stage read_stage(const MapReader& m, Names& names, const spec::Scenario& s,
                        std::vector<std::string>& stage_names) {
+  const bool have_bonds = !s.bonds.empty();
   m.allow({"name", "steps", "duration", "solve_ratio", "travel", "max_steps", "wall_motion",
            "enable_walls", "disable_walls", "install_bonds", "zero_velocities", "local_damping", "viscous_damping", "gravity",
+           "contacts",
            "trim", "add_particles", "add_lift", "groups", "rotation_fixed", "group_motion"},
           "a stage");
   spec::Stage st;
@@ -856,6 +884,13 @@ spec::Stage read_stage(const MapReader& m, Names& names, bool have_bonds,
   st.local_damping = m.opt_number("local_damping", Range::fraction_open, "");
   st.viscous_damping = m.number_or("viscous_damping", Range::non_negative, "1/s", 0.0);
   if (m.has("gravity")) st.gravity = m.vec3("gravity", "m/s^2");
+  if (m.has("contacts")) {
+    const std::string path = m.path("contacts");
+    const YAML::Node& list = yaml::require_list(m.ctx(), m.at("contacts"), path, 1);
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      st.contacts.push_back(read_contact_change(MapReader(m.ctx(), list[i], element_path(path, i)), names, s, pairs));
+  }
   if (m.has("trim")) st.trim = read_trim(MapReader(m.ctx(), m.at("trim"), m.path("trim")));
   if (m.has("add_particles")) {
     // The schema of the top-level `particles` list, generated when the stage starts.
@@ -1071,7 +1106,7 @@ spec::Scenario read_scenario(const Context& ctx, const YAML::Node& root) {
                    [&](const MapReader& m) { s.walls.push_back(read_wall(m, names)); });
   std::vector<std::string> stage_names;
   for_each_mapping(top, "stages", 1, [&](const MapReader& m) {
-    s.stages.push_back(read_stage(m, names, !s.bonds.empty(), stage_names));
+    s.stages.push_back(read_stage(m, names, s, stage_names));
   });
   read_output(top, s);
   read_decomposition(top, s);

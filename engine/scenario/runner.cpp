@@ -68,6 +68,8 @@ Wall& ScenarioRunner::wall_named(const std::string& name, const std::string& sta
 }
 
 void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t index) {
+  // First: bonds installed below take their incremental contacts' stiffness from these laws.
+  apply_stage_settings(stage);
   if (stage.zero_velocities) {
     auto& p = system_.particles;
     for (std::size_t i = 0; i < p.n_owned; ++i) {
@@ -81,9 +83,6 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t index) {
   if (!stage.add_particles.empty()) add_stage_particles(scenario_, index, system_);
   if (stage.install_bonds) system_.install_bonds();
   apply_group_actions(stage, true);
-  system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
-  system_.settings.viscous_damping = stage.viscous_damping;
-  system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
   for (const auto& [name, motion] : stage.wall_motion) {
     Wall& w = wall_named(name, stage.name);
     w.set_drive(make_drive(motion, w.area(), system_.time));
@@ -95,6 +94,30 @@ void ScenarioRunner::start_stage(const spec::Stage& stage, std::size_t index) {
   // New bonds, contacts or spheres change the stiffness: the step is checked again (with a target
   // step this gives new spheres their inertial masses before they move).
   if (stage.install_bonds || !stage.add_particles.empty() || !scenario_.timestep.fixed) choose_timestep(&stage);
+}
+
+void ScenarioRunner::apply_stage_settings(const spec::Stage& stage) {
+  system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
+  system_.settings.viscous_damping = stage.viscous_damping;
+  system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
+  LawTable& laws = system_.laws;
+  laws.contact_laws = top_level_contact_laws_;
+  for (const auto& change : stage.contacts) {
+    const auto a = laws.find_material(change.material_a);
+    const auto b = laws.find_material(change.material_b);
+    const LinearContactLaw* found = a && b ? laws.contact(*a, *b) : nullptr;
+    if (found == nullptr)
+      throw std::invalid_argument("stage '" + stage.name + "': no contact law for [" + change.material_a + ", " +
+                                  change.material_b + "] to change");
+    auto& law = laws.contact_laws[static_cast<std::size_t>(found - laws.contact_laws.data())];
+    if (change.friction) law.mu = *change.friction;
+    if (change.emod) {
+      if (!law.deformability)
+        throw std::invalid_argument("stage '" + stage.name + "': the law for [" + change.material_a + ", " +
+                                    change.material_b + "] is not given by emod");
+      law.emod = *change.emod;
+    }
+  }
 }
 
 void ScenarioRunner::apply_group_actions(const spec::Stage& stage, bool select) {
@@ -136,9 +159,7 @@ void ScenarioRunner::run_from(RunObserver& observer, std::size_t first_stage, co
       // Group membership and fixity came back with the spheres; names, bits and prescribed
       // velocities are replayed from the stages so far (prescribed displacements restart at 0).
       for (std::size_t k = 0; k <= s; ++k) apply_group_actions(scenario_.stages[k], false);
-      system_.settings.local_damping = stage.local_damping.value_or(scenario_.local_damping);
-      system_.settings.viscous_damping = stage.viscous_damping;
-      system_.settings.gravity = stage.gravity.value_or(scenario_.gravity);
+      apply_stage_settings(stage);
       prog.steps = at->progress.steps;
       prog.start_time = at->progress.start_time;
       prog.travel_start = at->progress.travel_start;

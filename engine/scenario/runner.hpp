@@ -51,7 +51,7 @@ class UnsafeTimestep : public std::runtime_error {
 class ScenarioRunner {
  public:
   ScenarioRunner(const spec::Scenario& scenario, System& system)
-      : scenario_(scenario), system_(system) {}
+      : scenario_(scenario), system_(system), top_level_contact_laws_(system.laws.contact_laws) {}
 
   /// Builds neighbour lists, chooses the time step and computes the first forces.
   void prepare();
@@ -75,11 +75,15 @@ class ScenarioRunner {
   /// Defines the stage's groups, fixes rotation, sets group motions; with `select` false (resume)
   /// only the records are replayed, the spheres keep their restored state.
   void apply_group_actions(const spec::Stage& stage, bool select);
+  /// Damping, gravity and contact laws of the stage (at its start, and on resuming inside it).
+  void apply_stage_settings(const spec::Stage& stage);
   void run_from(RunObserver& observer, std::size_t first_stage, const ResumePoint* at);
   [[nodiscard]] Wall& wall_named(const std::string& name, const std::string& stage_name);
 
   const spec::Scenario& scenario_;
   System& system_;
+  /// The laws as built from the scenario's top level; a stage's contact changes apply to these.
+  std::vector<LinearContactLaw> top_level_contact_laws_;
   bool stop_requested_ = false;
   const volatile std::sig_atomic_t* stop_flag_ = nullptr;
 };

@@ -318,6 +318,15 @@ struct TrimRegion {
 
 /// One stage of a scenario: a number of steps, a settling criterion or a wall travel, with wall
 /// motions and actions applied when it starts.
+/// A contact law changed while one stage runs (PFC's `contact property`, LIGGGHTS' fix adapt), e.g.
+/// high friction while a pile is poured so that it rests looser. Every stage starts from the
+/// top-level laws, so the change ends with its stage.
+struct ContactChange {
+  std::string material_a, material_b;
+  std::optional<double> friction;  ///< Coulomb coefficient mu
+  std::optional<double> emod;      ///< effective modulus E*, Pa (a law given by emod)
+};
+
 struct Stage {
   std::string name;
   std::optional<std::int64_t> steps;   ///< run exactly this many steps
@@ -339,6 +348,7 @@ struct Stage {
   std::optional<double> local_damping;  ///< overrides the global value for this stage
   double viscous_damping = 0.0;         ///< settling aid for this stage, 1/s (StepSettings)
   std::optional<Vec3> gravity;          ///< overrides gravity for this stage
+  std::vector<ContactChange> contacts;  ///< contact laws changed for this stage only
   /// Start actions, in this order: trim, add particles, install bonds, define groups, fix
   /// rotation, group motions.
   std::optional<TrimRegion> trim;       ///< delete spheres whose centre lies outside (before bonds)

@@ -340,6 +340,36 @@ TEST(ScenarioYaml, RequiredKeysAndExclusiveChoices) {
                         "timestep.safety");
 }
 
+// A stage's contact changes: parsed, and refused where the top-level law cannot take them.
+TEST(ScenarioYaml, StageContactChanges) {
+  const std::string stage = "{name: run, steps: 1000, duration: 0.5}";
+  const auto with = [&](const std::string& changes) {
+    return replaced(stage, "{name: run, steps: 1000, duration: 0.5, contacts: [" + changes + "]}");
+  };
+  const spec::Scenario s =
+      parse_scenario(with("{materials: [steel, ballast], friction: 0.9}, {materials: [ballast, ballast], emod: 2e9}"), file_name);
+  ASSERT_EQ(s.stages[2].contacts.size(), 2u);
+  EXPECT_EQ(s.stages[2].contacts[0].material_a, "steel");
+  EXPECT_EQ(*s.stages[2].contacts[0].friction, 0.9);
+  EXPECT_FALSE(s.stages[2].contacts[0].emod.has_value());
+  EXPECT_EQ(*s.stages[2].contacts[1].emod, 2e9);
+  EXPECT_TRUE(s.stages[0].contacts.empty());
+  const int line = line_of(full_scenario, stage);
+  std::string msg = expect_error(with("{materials: [steel, steel], friction: 0.9}"), "stages[2].contacts[0].materials", line);
+  EXPECT_NE(msg.find("no law for [steel, steel]"), std::string::npos) << msg;
+  msg = expect_error(with("{materials: [ballast, steel], emod: 1e9}"), "stages[2].contacts[0].emod", line);
+  EXPECT_NE(msg.find("given by emod"), std::string::npos) << msg;
+  expect_error(with("{materials: [ballast, steel]}"), "stages[2].contacts[0]", line);
+  expect_error(with("{materials: [ballast, steel], friction: 0.9}, {materials: [steel, ballast], friction: 0.1}"),
+               "stages[2].contacts[1].materials", line);
+  expect_error(with("{materials: [ballast, steel], friction: -1}"), "stages[2].contacts[0].friction", line);
+  // A bond's incremental contact keeps the stiffness it was installed with.
+  std::string text = with("{materials: [ballast, ballast], emod: 2e9}");
+  text.replace(text.find("    same_body_only: false"), 25, "    same_body_only: false\n    incremental_contact: true");
+  msg = expect_error(text, "stages[2].contacts[0].emod", line + 1);
+  EXPECT_NE(msg.find("incremental_contact"), std::string::npos) << msg;
+}
+
 TEST(ScenarioYaml, UnknownKeySuggestsClosest) {
   const std::string msg = expect_replaced_error("{name: ballast, density: 2500}",
                                                 "{name: ballast, densty: 2500}",

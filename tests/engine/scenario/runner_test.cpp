@@ -157,6 +157,92 @@ TEST(ScenarioRunner, SettlingStageEndsOnSolveRatio) {
   EXPECT_NEAR(wall(sys, "floor").force.z(), -weight, 0.02 * weight);
 }
 
+// A sphere that cannot roll on a floor, with gravity tilted so that tan(theta) = 3 / 9.81 = 0.31.
+// The top-level friction 0.1 lets it slide at a = 3 - 0.1 g; the first stage raises the friction
+// to 0.5, which holds it. The second stage runs with the top-level law again.
+spec::Scenario tilted_floor_scenario() {
+  spec::Scenario s;
+  s.name = "tilted";
+  s.domain_lo = Vec3(-0.05, -0.05, -0.01);
+  s.domain_hi = Vec3(0.05, 0.05, 0.05);
+  s.gravity = Vec3(3.0, 0, -9.81);
+  s.skin = 5e-4;
+  s.timestep.safety = 0.5;
+  s.materials = {{"rock", 2500.0}, {"steel", 0.0}};
+  spec::Contact rs;
+  rs.material_a = "rock";
+  rs.material_b = "steel";
+  rs.emod = 1e8;
+  rs.friction = 0.1;
+  spec::Contact rr = rs;  // the builder wants a law for every pair of sphere materials
+  rr.material_b = "rock";
+  s.contacts = {rs, rr};
+  spec::ExplicitSphere sphere;
+  sphere.position = Vec3(0, 0, 0.005);
+  sphere.radius = 0.005;
+  sphere.fixity = fix_rotation;  // it slides, it cannot roll
+  spec::ParticleSource src;
+  src.material = "rock";
+  src.kind = spec::ExplicitSource{{sphere}};
+  s.particles = {src};
+  s.walls = {plane_wall("floor", Vec3(0, 0, 0), Vec3(0, 0, 1))};
+  spec::Stage held;
+  held.name = "held";
+  held.duration = 0.05;
+  held.contacts = {spec::ContactChange{"rock", "steel", 0.5, std::nullopt}};
+  spec::Stage slide;
+  slide.name = "slide";
+  slide.duration = 0.05;
+  s.stages = {held, slide};
+  return s;
+}
+
+// Records the friction of the rock-steel law and the sphere's x at each stage's start and end.
+class FrictionProbe final : public RunObserver {
+ public:
+  void stage_started(const System& sys, const StageProgress&) override {
+    mu_at_start.push_back(sys.laws.contact(0, 1)->mu);
+    x_at_start.push_back(sys.particles.x[0].x());
+  }
+  void stage_finished(const System& sys, const StageProgress&, bool) override { x_at_end.push_back(sys.particles.x[0].x()); }
+  std::vector<double> mu_at_start, x_at_start, x_at_end;
+};
+
+TEST(ScenarioRunner, StageContactChangeLastsItsStage) {
+  const spec::Scenario s = tilted_floor_scenario();
+  System sys;
+  build_system(s, sys);
+  ScenarioRunner runner(s, sys);
+  FrictionProbe probe;
+  runner.run(probe);
+  ASSERT_EQ(probe.mu_at_start.size(), 2u);
+  EXPECT_EQ(probe.mu_at_start[0], 0.5);
+  EXPECT_EQ(probe.mu_at_start[1], 0.1);
+  EXPECT_EQ(sys.laws.contact(0, 1)->mu, 0.1);
+  // Held: only the shear spring's give, m g sin / ks ~ 1e-7 m.
+  EXPECT_LT(std::abs(probe.x_at_end[0] - probe.x_at_start[0]), 1e-6);
+  // Sliding from rest: x = (3 - 0.1 g) t^2 / 2 = 2.52 mm in 0.05 s (the spring's release is ~1e-7).
+  const double slid = probe.x_at_end[1] - probe.x_at_start[1];
+  EXPECT_NEAR(slid, 0.5 * (3.0 - 0.1 * 9.81) * 0.05 * 0.05, 0.02 * 2.52e-3);
+}
+
+// Resuming inside the stage that changes the law applies the change again.
+TEST(ScenarioRunner, ResumeInsideAStageAppliesItsContactChange) {
+  const spec::Scenario s = tilted_floor_scenario();
+  System sys;
+  build_system(s, sys);
+  ScenarioRunner runner(s, sys);
+  runner.prepare();
+  ResumePoint at;
+  at.progress.index = 0;
+  at.progress.steps = 0;
+  FrictionProbe probe;
+  runner.resume(probe, at);
+  ASSERT_EQ(probe.mu_at_start.size(), 2u);
+  EXPECT_EQ(probe.mu_at_start[0], 0.5);
+  EXPECT_LT(std::abs(probe.x_at_end[0] - probe.x_at_start[0]), 1e-6);
+}
+
 TEST(Builder, NamesTheMissingContactLaw) {
   spec::Scenario s = box_scenario();
   s.contacts.pop_back();  // no rock-steel law
