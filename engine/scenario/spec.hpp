@@ -316,8 +316,6 @@ struct TrimRegion {
   Vec3 offset = Vec3::Zero();                 ///< mesh: added after scaling
 };
 
-/// One stage of a scenario: a number of steps, a settling criterion or a wall travel, with wall
-/// motions and actions applied when it starts.
 /// A contact law changed while one stage runs (PFC's `contact property`, LIGGGHTS' fix adapt), e.g.
 /// high friction while a pile is poured so that it rests looser. Every stage starts from the
 /// top-level laws, so the change ends with its stage.
@@ -327,6 +325,8 @@ struct ContactChange {
   std::optional<double> emod;      ///< effective modulus E*, Pa (a law given by emod)
 };
 
+/// One stage of a scenario: a number of steps, a settling criterion or a wall travel, with wall
+/// motions and actions applied when it starts.
 struct Stage {
   std::string name;
   std::optional<std::int64_t> steps;   ///< run exactly this many steps
