@@ -89,9 +89,11 @@ def main():
     out = []
     for n in range(cycles):
         m = index == n
-        if m.sum() < 16:
+        if m.sum() < 2:
             continue
-        lo, hi, res = fit_peaks(phase[m] - n, stress[m])
+        # Eight coefficients need twice as many samples to mean anything; with fewer a cycle
+        # keeps its raw range and settlement, and its fitted peaks are left blank.
+        lo, hi, res = fit_peaks(phase[m] - n, stress[m]) if m.sum() >= 16 else (math.nan,) * 3
         out.append((n + 1, lo, hi, np.percentile(stress[m], 2), np.percentile(stress[m], 98), res,
                     settlement.get(n + 1, float("nan"))))
     shown = {int(c) for c in args.cycles.split(",")}
@@ -100,7 +102,11 @@ def main():
     for n, lo, hi, p2, p98, res, s in out:
         if n in shown or n == cycles:
             print(f"{n:4d}  {lo:7.1f} .. {hi:6.1f}   {p2:7.1f} .. {p98:6.1f}   {res:8.1f}     {s:8.2f}")
-    late = [o for o in out if o[0] > cycles // 2]
+    late = [o for o in out if o[0] > cycles // 2 and not math.isnan(o[1])]
+    if not late:
+        print(f"no fitted peaks: fewer than 16 time-series rows a cycle (output.timeseries_every);"
+              f" sleeper speed 95th percentile {np.percentile(speed, 95):.3g} m/s")
+        return
     print(f"cycles {late[0][0]}-{late[-1][0]}: fitted peaks {min(o[1] for o in late):.1f}-{max(o[1] for o in late):.1f}"
           f" .. {min(o[2] for o in late):.1f}-{max(o[2] for o in late):.1f} kPa,"
           f" mean {np.mean([o[1] for o in late]):.1f} .. {np.mean([o[2] for o in late]):.1f};"
