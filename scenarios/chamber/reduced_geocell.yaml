@@ -1,22 +1,16 @@
-# Reduced reinforced chamber (Test 3 layout at two thirds of the plan size, 300 x 233 mm): the staged
-# filling of seed 002 (../shared/spec/ballast-chamber.md section 4) on ~100 clusters at the Table 8
-# grading times 1.5 (as reduced_unreinforced.yaml). A bottom ballast layer (a third of the clusters)
-# is generated, poured and settled; the geocell pocket (two thirds size: 250 x 170 x 67 mm, 25 mm
-# from the walls) is placed on it (`add_lift`: raised just clear of the stones under it); the other
-# two thirds are generated above the pocket and poured into and over it; then the sleeper is seated
-# and pushed 2 mm. A regression and smoke check of the staged filling (README.md, "Reinforced
-# chambers"), not a result.
-#
-# The pocket here is a STAND-IN until the `geocell_pocket` source lands (branch `geocell`): four
-# bonded one-sphere-thick lattice walls of 2 mm spheres around the pocket's plan rectangle, each
-# lifted clear on its own. With the real source, replace the four lattice entries of stage
-# `place_pocket` by
-#     - {type: geocell_pocket, material: geocell_wall, junction_material: geocell_junction,
-#        center: [0.15, 0.1167, 0.067], length: 0.25, width: 0.17, height: 0.0667,
-#        sphere_radius: 1.0e-3, wall_thickness: 2.1e-3}
-# and the geocell bonds by those of test3_geocell_100.yaml (gap 0, same_body_only by default: the
-# pocket is one body; incremental_contact). The stand-in's lattice walls have no body and a spacing
-# of exactly 2 r, so they bond with same_body_only false and a 1 um gap.
+# Reduced reinforced chamber under cyclic load: Test 3's layout at two thirds of the plan size
+# (300 x 233 mm, a 167 mm sleeper), on reduced_cyclic.yaml's 100 clusters at the Table 8 grading
+# times 1.5. The staged filling of seed 002 (../shared/spec/ballast-chamber.md section 4): a bottom
+# layer (a third of the clusters) is generated, poured and settled; the geocell pocket at two thirds
+# of the seed's size (250 x 170 x 67 mm, 2 mm spheres, 2.1 mm walls; 25 mm from the x walls and
+# 31.7 mm from the y walls, as 37.5 and 47.5 at full size) is placed on it (`add_lift`: raised just
+# clear of the stones under it); the other two thirds are generated above the pocket and poured
+# into and over it; the sleeper is seated, preloaded to 80 kPa and cycled at 150 / 10 kPa.
+# The chamber of the time-scaling study with a geocell (README.md, "Time scaling"): P steps per
+# cycle at cyclic_frequency = 1 / (P x 1.5e-5 s), duration = cycles / f. Default P = 1,333
+# (50 Hz of scaled time), 50 cycles; e.g. P = 2,667 for 100 cycles:
+#   --set stages.cyclic.wall_motion.sleeper.cyclic_frequency=25 --set stages.cyclic.duration=4.0
+#   --set measure.frequency=25
 name: chamber_reduced_geocell
 seed: 2
 domain: {lo: [-0.005, -0.005, -0.005], hi: [0.305, 0.238, 0.51]}
@@ -50,13 +44,15 @@ bonds:
   - {materials: [ballast, ballast], gap: 2.0e-8, radius_multiplier: 1.0, emod: 1.2e8, kratio: 1.0,
      tensile_strength: 1.7e7, cohesion: 1.65e7, friction_angle_deg: 55, same_body_only: true}
   # Cell wall as calibrated in ../calibration/geocell_strip_uts.yaml; junction (junction-junction
-  # and wall-junction pairs) as in ../calibration/geocell_junction_ss.yaml. Gap: see the top.
-  - {materials: [geocell_wall, geocell_wall], gap: 1.0e-6, radius_multiplier: 1.0, emod: 5.3e7, kratio: 1.0,
-     tensile_strength: 8.7e6, cohesion: 3.98e7, friction_angle_deg: 0, same_body_only: false}
-  - {materials: [geocell_wall, geocell_junction], gap: 1.0e-6, radius_multiplier: 1.0, emod: 4.6e6, kratio: 1.0,
-     tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, same_body_only: false}
-  - {materials: [geocell_junction, geocell_junction], gap: 1.0e-6, radius_multiplier: 1.0, emod: 4.6e6,
-     kratio: 1.0, tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, same_body_only: false}
+  # and wall-junction pairs) as in ../calibration/geocell_junction_ss.yaml, as test3_geocell_100.yaml:
+  # the pocket is one body, so same_body_only (the default) bonds it and nothing else;
+  # incremental_contact: the wall's built-in overlaps are its shape, not compression.
+  - {materials: [geocell_wall, geocell_wall], gap: 0.0, radius_multiplier: 1.0, emod: 5.3e7, kratio: 1.0,
+     tensile_strength: 8.7e6, cohesion: 3.98e7, friction_angle_deg: 0, incremental_contact: true}
+  - {materials: [geocell_wall, geocell_junction], gap: 0.0, radius_multiplier: 1.0, emod: 4.6e6, kratio: 1.0,
+     tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, incremental_contact: true}
+  - {materials: [geocell_junction, geocell_junction], gap: 0.0, radius_multiplier: 1.0, emod: 4.6e6,
+     kratio: 1.0, tensile_strength: 8.0e6, cohesion: 1.8e6, friction_angle_deg: 0, incremental_contact: true}
 particles:
   # The bottom layer: a third of the clusters (the pocket sits a third of the depth above the base).
   - type: clusters
@@ -79,40 +75,34 @@ walls:
      area: 0.03883}
 stages:
   - {name: bond, steps: 1, install_bonds: true}
-  # Preparation stages: no local damping (it holds a creeping pile up), viscous damping instead.
+  # Preparation with viscous damping, not local damping (it holds a creeping pile up; README
+  # "Settling"); 10 g while pouring; fixed step counts (the solve ratio does not fall at rest in a
+  # bonded pile), those of reduced_cyclic.yaml.
   - name: pour_bottom
-    solve_ratio: 5.0e-3
-    max_steps: 2500
+    steps: 12000
     local_damping: 0.0
     viscous_damping: 20.0
     gravity: [0, 0, -98.1]
   - name: settle_bottom
-    solve_ratio: 1.0e-3
-    max_steps: 1000
+    steps: 4000
     local_damping: 0.0
     viscous_damping: 20.0
-  # The pocket on the settled layer, bonded at once, then let it come to rest on the stones.
+  # The pocket on the settled layer, bonded at once, left to come to rest on the stones.
   - name: place_pocket
-    steps: 800
+    steps: 4000
     zero_velocities: true
     add_lift: true
     install_bonds: true
     local_damping: 0.0
     viscous_damping: 20.0
     add_particles:
-      - {type: lattice, material: geocell_wall, lo: [0.025, 0.0296, 0.067], hi: [0.275, 0.0337, 0.1337],
-         radius: 2.0e-3}
-      - {type: lattice, material: geocell_wall, lo: [0.025, 0.1996, 0.067], hi: [0.275, 0.2037, 0.1337],
-         radius: 2.0e-3}
-      - {type: lattice, material: geocell_wall, lo: [0.0229, 0.0337, 0.067], hi: [0.027, 0.1997, 0.1337],
-         radius: 2.0e-3}
-      - {type: lattice, material: geocell_wall, lo: [0.2729, 0.0337, 0.067], hi: [0.277, 0.1997, 0.1337],
-         radius: 2.0e-3}
-  # The other two thirds of the clusters, generated above the pocket (its top is at most ~150 mm
-  # after the lift), bonded, and poured into and over it; the sleeper follows at 2 kPa.
+      - {type: geocell_pocket, material: geocell_wall, junction_material: geocell_junction,
+         center: [0.15, 0.1167, 0.0667], length: 0.25, width: 0.17, height: 0.0667,
+         sphere_radius: 1.0e-3, wall_thickness: 2.1e-3}
+  # The other two thirds of the clusters, generated above the pocket (its top lies near 133 mm,
+  # a little higher after the lift), bonded, and poured into and over it; the sleeper follows at 2 kPa.
   - name: fill
-    solve_ratio: 5.0e-3
-    max_steps: 4000
+    steps: 16000
     install_bonds: true
     local_damping: 0.0
     viscous_damping: 20.0
@@ -131,28 +121,43 @@ stages:
     wall_motion:
       sleeper: {type: servo, direction: [0, 0, -1], target_stress: 2.0e3, max_speed: 1.0}
   - name: settle
-    solve_ratio: 1.0e-3
-    max_steps: 1500
+    steps: 6000
     local_damping: 0.0
     viscous_damping: 20.0
   - name: seat
-    steps: 1000
+    steps: 4000
+    local_damping: 0.0
+    viscous_damping: 20.0
     wall_motion:
-      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 0.2}
-  - name: monotonic
-    travel: {wall: sleeper, distance: 0.002}
-    max_steps: 4000
+      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 1.0e4, max_speed: 1.0}
+  # Up to the mean of the cycle (80 kPa), then 150 / 10 kPa cycles about it (reduced_cyclic.yaml).
+  - name: preload
+    steps: 6000
     wall_motion:
-      sleeper: {type: velocity, velocity: [0, 0, -0.04]}
+      sleeper: {type: servo, direction: [0, 0, -1], target_stress: 8.0e4, max_speed: 0.1}
+  - name: cyclic
+    duration: 1.0
+    wall_motion:
+      sleeper: {type: cycle_servo, direction: [0, 0, -1], target_stress: 8.0e4, cyclic_amplitude: 7.0e4,
+                cyclic_frequency: 50.0, travel_amplitude: 1.0e-3, max_speed: 5.0}
+measure:
+  test: cyclic
+  stage: cyclic
+  force: [sleeper]
+  gauge: [floor, sleeper]
+  area: 0.03883
+  frequency: 50.0
 output:
   directory: out/chamber_reduced_geocell
-  timeseries_every: 200
+  # 16 rows a cycle at P = 1,333, the fewest cycle_envelope.py fits.
+  timeseries_every: 83
   progress_seconds: 10
-  snapshot_every: 2000
+  snapshot_every: 20000
+  # Six 35 mm spheres in the bottom layer, under the pocket.
   porosity_spheres:
-    - {center: [0.075, 0.0583, 0.07], radius: 0.05}
-    - {center: [0.15, 0.0583, 0.07], radius: 0.05}
-    - {center: [0.225, 0.0583, 0.07], radius: 0.05}
-    - {center: [0.075, 0.175, 0.07], radius: 0.05}
-    - {center: [0.15, 0.175, 0.07], radius: 0.05}
-    - {center: [0.225, 0.175, 0.07], radius: 0.05}
+    - {center: [0.075, 0.0583, 0.035], radius: 0.035}
+    - {center: [0.15, 0.0583, 0.035], radius: 0.035}
+    - {center: [0.225, 0.0583, 0.035], radius: 0.035}
+    - {center: [0.075, 0.175, 0.035], radius: 0.035}
+    - {center: [0.15, 0.175, 0.035], radius: 0.035}
+    - {center: [0.225, 0.175, 0.035], radius: 0.035}

@@ -36,43 +36,64 @@ class CycleEnvelopeTest(unittest.TestCase):
         self.assertAlmostEqual(lo, dense.min(), delta=0.05)
         self.assertLess(rms, 1e-9)
 
+    @staticmethod
+    def write_run(run, rows_per_cycle, cycles=3, period=0.02, area=0.05):
+        """A cyclic run's timeseries.csv and measure.csv: the waveform, and 1 mm of settlement a cycle."""
+        with open(run / "timeseries.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["step", "time", "stage", "sleeper_fz", "sleeper_dz", "sleeper_vz", "sleeper_stress"])
+            for k in range(1, cycles * rows_per_cycle + 1):
+                t = k * period / rows_per_cycle
+                kpa = float(waveform(np.array([t / period]))[0])
+                # The sleeper steps 1 mm down at each cycle's load minimum (phase n - 1/4).
+                down = math.floor(k / rows_per_cycle + 0.25 + 1e-9)
+                w.writerow([k, t, "cyclic", kpa * 1e3 * area, -1e-3 * down, 0.1, -kpa * 1e3])
+        with open(run / "measure.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["step", "displacement", "cycle"])
+            for n in range(1, cycles + 1):
+                w.writerow([n * rows_per_cycle, 1e-3 * n, n])
+
+    @staticmethod
+    def envelope_lines(args):
+        out = io.StringIO()
+        argv = sys.argv
+        sys.argv = ["cycle_envelope.py"] + args
+        try:
+            with contextlib.redirect_stdout(out):
+                cycle_envelope.main()
+        finally:
+            sys.argv = argv
+        return out.getvalue().splitlines()
+
     def test_a_run_directory_gives_each_cycles_peaks_and_settlement(self):
         with tempfile.TemporaryDirectory() as run:
             run = pathlib.Path(run)
-            period, rows_per_cycle, cycles, area = 0.02, 100, 3, 0.05
-            with open(run / "timeseries.csv", "w", newline="") as f:
-                w = csv.writer(f)
-                w.writerow(["step", "time", "stage", "sleeper_fz", "sleeper_dz", "sleeper_vz", "sleeper_stress"])
-                for k in range(1, cycles * rows_per_cycle + 1):
-                    t = k * period / rows_per_cycle
-                    kpa = float(waveform(np.array([t / period]))[0])
-                    # The sleeper steps 1 mm down at each cycle's load minimum (phase n - 1/4).
-                    down = math.floor(k / rows_per_cycle + 0.25 + 1e-9)
-                    w.writerow([k, t, "cyclic", kpa * 1e3 * area, -1e-3 * down, 0.1, -kpa * 1e3])
-            with open(run / "measure.csv", "w", newline="") as f:
-                w = csv.writer(f)
-                w.writerow(["step", "displacement", "cycle"])
-                for n in range(1, cycles + 1):
-                    w.writerow([n * rows_per_cycle, 1e-3 * n, n])
+            self.write_run(run, rows_per_cycle=100)
             dense = waveform(np.linspace(0.0, 1.0, 100001))
             # With the measure's settlement, then (a run under way) from the sleeper's travel.
             for extra in ([], ["--frequency", "50"]):
                 if extra:
                     (run / "measure.csv").unlink()
-                out = io.StringIO()
-                argv = sys.argv
-                sys.argv = ["cycle_envelope.py", str(run), "--cycles", "2"] + extra
-                try:
-                    with contextlib.redirect_stdout(out):
-                        cycle_envelope.main()
-                finally:
-                    sys.argv = argv
-                lines = out.getvalue().splitlines()
+                lines = self.envelope_lines([str(run), "--cycles", "2"] + extra)
                 second = next(l for l in lines if l.split() and l.split()[0] == "2").split()
                 self.assertAlmostEqual(float(second[1]), dense.min(), delta=0.2)
                 self.assertAlmostEqual(float(second[3]), dense.max(), delta=0.2)
                 self.assertAlmostEqual(float(second[-1]), 2.0)  # settlement, mm
                 self.assertIn("3 cycles, period 0.02 s", lines[0])
+
+    def test_a_sparsely_sampled_run_keeps_its_settlement_and_leaves_the_fit_blank(self):
+        # 10 rows a cycle (output.timeseries_every = 133 at 1,333 steps a cycle) are too few for
+        # the eight coefficients of the fit; the settlement and the raw range still come out.
+        with tempfile.TemporaryDirectory() as run:
+            run = pathlib.Path(run)
+            self.write_run(run, rows_per_cycle=10)
+            lines = self.envelope_lines([str(run), "--cycles", "2"])
+            second = next(l for l in lines if l.split() and l.split()[0] == "2").split()
+            self.assertEqual(second[1], "nan")
+            self.assertAlmostEqual(float(second[-1]), 2.0)
+            self.assertLess(float(second[4]), 30.0)   # raw 2 % of the samples, near the trough
+            self.assertIn("no fitted peaks", lines[-1])
 
 
     def test_a_run_in_pieces_reads_as_the_whole_run(self):
