@@ -389,6 +389,11 @@ void SnapshotWriter::run_interrupted(const System& system, const StageProgress& 
   }
 }
 
+void SnapshotWriter::stage_finished(const System& system, const StageProgress& progress, bool /*criterion_met*/) {
+  if (scenario_.output.snapshot_every <= 0 || system.step == last_step_) return;
+  if (progress.index + 1 == scenario_.stages.size()) write(system, progress);
+}
+
 void SnapshotWriter::run_finished(const System& system) {
   if (scenario_.output.snapshot_every <= 0) return;
   const Reducer& red = system.reducer();

@@ -73,7 +73,8 @@ void read_restart(const std::filesystem::path& step_dir, int rank, int ranks, co
 /// Reads and checks the header of a rank or merged file; throws SnapshotError naming the file.
 SnapshotHeader read_snapshot_header(const std::filesystem::path& file);
 
-/// A RunObserver writing a snapshot every `output.snapshot_every` steps, timing each one.
+/// A RunObserver writing a snapshot every `output.snapshot_every` steps and at the run's end,
+/// timing each one.
 class SnapshotWriter final : public RunObserver {
  public:
   /// `overwrite` lets the writer remove snapshots of an earlier run in `run_dir` (and says so);
@@ -83,6 +84,9 @@ class SnapshotWriter final : public RunObserver {
   void step_done(const System& system, const StageProgress& progress) override;
   /// A signal stopped the run: the last completed step is written, so it can be continued.
   void run_interrupted(const System& system, const StageProgress& progress) override;
+  /// The end of the last stage is written too, wherever it falls between the regular steps, so
+  /// the report and the merge see the state the run ended in.
+  void stage_finished(const System& system, const StageProgress& progress, bool criterion_met) override;
   void run_finished(const System& system) override;
 
   /// Snapshots written by this rank, and the wall-clock seconds this rank spent on them.

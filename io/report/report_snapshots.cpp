@@ -250,7 +250,7 @@ void snapshot_sections(const RunContext& run, ReportSink& out) {
   const auto end = rows > 0 ? static_cast<std::int64_t>(run.timeseries.number(rows - 1, "step")) : 0;
   if (last.step < end)
     out.line("Note: the last snapshot is at step " + std::to_string(last.step) + ", the run ended at step " + std::to_string(end) +
-             " (choose output.snapshot_every to divide the run's length for a snapshot at its end).");
+             " (the run was cut short after its last snapshot).");
   out.line();
   psd_section(run, last, out);
   geocell_section(run, last, out);

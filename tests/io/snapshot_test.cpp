@@ -116,6 +116,30 @@ TEST_F(SnapshotTest, WritesOneFilePerStepWithHeader) {
             (std::vector<std::uint64_t>{static_cast<std::uint64_t>(spheres_), 3}));
 }
 
+TEST_F(SnapshotTest, TheRunsEndIsWrittenBetweenRegularSteps) {
+  // The bond step and 100 squeeze steps end at step 101, past the regular snapshot at 100: the
+  // end is written too, and a restart from it has nothing left to run.
+  const spec::Scenario sc = run(100, 50);
+  ASSERT_EQ(final_step_, 101);
+  for (const std::int64_t step : {50, 100, 101})
+    EXPECT_TRUE(fs::exists(snapshot_rank_file(snapshot_step_dir(dir_, step), 0))) << step;
+  EXPECT_EQ(read_snapshot_header(snapshot_rank_file(snapshot_step_dir(dir_, 101), 0)).step, 101);
+  const auto reference = final_;
+  System system;
+  build_system(sc, system);
+  RestoredState state;
+  ResumePoint at;
+  read_restart(snapshot_step_dir(dir_, 101), 0, 1, sc, state, at);
+  EXPECT_EQ(at.progress.index, 1U);
+  EXPECT_EQ(at.progress.steps, 100);
+  system.restore(state);
+  EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U);
+  // A run that ends on a regular step writes it once.
+  run(99, 50, true);
+  EXPECT_TRUE(fs::exists(snapshot_rank_file(snapshot_step_dir(dir_, 100), 0)));
+  EXPECT_FALSE(fs::exists(snapshot_step_dir(dir_, 101)));
+}
+
 TEST_F(SnapshotTest, HashDependsOnOverrides) {
   spec::Scenario a = load_scenario(tiny);
   spec::Scenario b = load_scenario(tiny, {"stages.1.steps=10"});
@@ -131,7 +155,7 @@ TEST_F(SnapshotTest, RefusesEarlierSnapshotsWithoutOverwrite) {
 }
 
 TEST_F(SnapshotTest, MergedXdmfMatchesDatasets) {
-  run(100, 100);
+  run(99, 100);  // the bond step and 99 more: the regular snapshot at step 100 is also the end
   const MergeReport report = merge_run(dir_, false);
   ASSERT_TRUE(report.problems.empty()) << report.problems.front();
   ASSERT_EQ(report.merged.size(), 1U);

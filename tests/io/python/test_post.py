@@ -24,13 +24,14 @@ class MergedSnapshotTest(unittest.TestCase):
         cls.files = bp.merged_snapshots(RUN)
         cls.last = bp.load_snapshot(cls.files[-1])
         cls.series = bp.load_timeseries(RUN / "timeseries.csv")
-        # The time-series row of the last snapshot's step (the run goes one step further).
+        # The time-series row of the last snapshot's step: the run's end (the bond step and 600 more).
         rows = np.flatnonzero(cls.series["step"] == cls.last.step)
         assert len(rows) > 0, f"no time-series row at step {cls.last.step}"
         cls.row = {name: column[rows[-1]] for name, column in cls.series.items()}
 
     def test_every_step_merged_from_two_ranks(self):
-        self.assertEqual([bp.step_of(f) for f in self.files], [200, 400, 600])
+        # Every 200 steps, and the end of the run.
+        self.assertEqual([bp.step_of(f) for f in self.files], [200, 400, 600, 601])
         for f in self.files:
             snap = bp.load_snapshot(f)
             self.assertEqual(snap.attrs["ranks"], 2)
