@@ -86,6 +86,13 @@ class SnapshotTest : public ::testing::Test {
     return differ;
   }
 
+  /// Builds `sc` into `system` and restores it from this run's snapshot at `step` (1 rank).
+  void restore_from(const spec::Scenario& sc, std::int64_t step, System& system, RestoredState& state, ResumePoint& at) {
+    build_system(sc, system);
+    read_restart(snapshot_step_dir(dir_, step), 0, 1, sc, state, at);
+    system.restore(state);
+  }
+
   fs::path dir_;
   std::int64_t spheres_ = 0, bonds_ = 0;
   std::map<ParticleId, std::array<double, 9>> final_;
@@ -126,13 +133,11 @@ TEST_F(SnapshotTest, TheRunsEndIsWrittenBetweenRegularSteps) {
   EXPECT_EQ(read_snapshot_header(snapshot_rank_file(snapshot_step_dir(dir_, 101), 0)).step, 101);
   const auto reference = final_;
   System system;
-  build_system(sc, system);
   RestoredState state;
   ResumePoint at;
-  read_restart(snapshot_step_dir(dir_, 101), 0, 1, sc, state, at);
+  restore_from(sc, 101, system, state, at);
   EXPECT_EQ(at.progress.index, 1U);
   EXPECT_EQ(at.progress.steps, 100);
-  system.restore(state);
   EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U);
   // A run that ends on a regular step writes it once.
   run(99, 50, true);
@@ -237,13 +242,11 @@ TEST_F(SnapshotTest, RestartContinuesBitIdentically) {
   const spec::Scenario sc = run(200, 100);
   const auto reference = final_;
   System system;
-  build_system(sc, system);
   RestoredState state;
   ResumePoint at;
-  read_restart(snapshot_step_dir(dir_, 100), 0, 1, sc, state, at);
+  restore_from(sc, 100, system, state, at);
   EXPECT_EQ(state.step, 100);
   EXPECT_EQ(at.progress.index, 1U);
-  system.restore(state);
   EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U) << "spheres whose position or velocity differ in any bit";
   EXPECT_GT(system.bonds.broken_total(), 0U);
 }
@@ -258,10 +261,9 @@ TEST_F(SnapshotTest, RestartKeepsTheNonlinearBondState) {
     const spec::Scenario sc = run(200, 100, true, law);
     const auto reference = final_;
     System system;
-    build_system(sc, system);
     RestoredState state;
     ResumePoint at;
-    read_restart(snapshot_step_dir(dir_, 100), 0, 1, sc, state, at);
+    restore_from(sc, 100, system, state, at);
     double plastic = 0.0, normal = 0.0;
     for (const BondState& st : state.bonds.state) {
       plastic = std::max(plastic, std::abs(st.up));
@@ -271,7 +273,6 @@ TEST_F(SnapshotTest, RestartKeepsTheNonlinearBondState) {
     if (law.front().find("yield") != std::string::npos) {
       EXPECT_GT(plastic, 0.0);
     }
-    system.restore(state);
     EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U) << "spheres whose position or velocity differ in any bit";
   }
 }
@@ -286,10 +287,9 @@ TEST_F(SnapshotTest, RestartKeepsTheCycleServoState) {
                                  "cyclic_amplitude: 150, cyclic_frequency: 1.0e4, travel_amplitude: 1.0e-7}"});
   const auto reference = final_;
   System system;
-  build_system(sc, system);
   RestoredState state;
   ResumePoint at;
-  read_restart(snapshot_step_dir(dir_, 100), 0, 1, sc, state, at);
+  restore_from(sc, 100, system, state, at);
   ASSERT_EQ(state.walls.size(), 2u);
   EXPECT_EQ(state.walls[1].drive.kind, WallDrive::Kind::cycle_servo);
   EXPECT_DOUBLE_EQ(state.walls[1].drive.travel_amplitude, 1e-7);
@@ -297,7 +297,6 @@ TEST_F(SnapshotTest, RestartKeepsTheCycleServoState) {
   EXPECT_TRUE(state.walls[1].cycle_servo.has_met);
   EXPECT_GT(state.walls[1].cycle_servo.normal[0], 0.0);  // samples of the cycle under way
   EXPECT_GT(state.walls[1].force.z(), 1.0) << "the platen must press the block for the comparison to mean anything";
-  system.restore(state);
   EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U) << "spheres whose position or velocity differ in any bit";
   EXPECT_EQ(system.walls[1].displacement(), final_walls_[1]);
 }
