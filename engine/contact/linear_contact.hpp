@@ -34,6 +34,12 @@ struct LinearContactLaw {
 
   friend bool operator==(const LinearContactLaw&, const LinearContactLaw&) = default;
 
+  /// Whether the law acts between spheres of bodies `body_i` and `body_j` (negative: no body):
+  /// under `same_body: false` the mates of one body never touch.
+  [[nodiscard]] bool acts_between(BodyId body_i, BodyId body_j) const {
+    return same_body || body_i < 0 || body_i != body_j;
+  }
+
   /// Doubles of history per contact: the shear force vector.
   static constexpr int history_size = 3;
 

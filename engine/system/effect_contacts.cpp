@@ -23,7 +23,7 @@ void System::effect_contacts(double dt) {
       const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
       if (law == nullptr) continue;
       // As in the plain pair loop: spheres of one cluster do not touch each other.
-      if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
+      if (!law->acts_between(p.body[i], p.body[j])) continue;
       const double ri = p.radius[i];
       const double rj = p.radius[j];
       const Vec3 d = p.x[j] - p.x[i];

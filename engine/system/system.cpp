@@ -426,7 +426,7 @@ void System::compute_contacts(double dt) {
   sphere_contacts(dt, [this, &p](std::size_t i, std::size_t j) {
     const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
     if (law == nullptr) return PairLaw{};
-    if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) return PairLaw{};
+    if (!law->acts_between(p.body[i], p.body[j])) return PairLaw{};
     return PairLaw{law, law->normal_stiffness(p.radius[i], p.radius[j]), law->shear_stiffness(p.radius[i], p.radius[j])};
   });
 }

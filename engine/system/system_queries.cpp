@@ -56,7 +56,7 @@ std::int64_t System::install_bonds() {
       // Only a contact that acts on this pair has an overlap force to cancel: under same_body: false
       // mates of one cluster never touch, and cancelling would pull the bond apart.
       const LinearContactLaw* contact = laws.contact(p.material[i], p.material[j]);
-      const bool touches = contact != nullptr && (contact->same_body || p.body[i] < 0 || p.body[i] != p.body[j]);
+      const bool touches = contact != nullptr && contact->acts_between(p.body[i], p.body[j]);
       if (law->incremental_contact && gap < 0.0 && touches) {
         s.overlap0 = -gap;
         s.contact_kn = contact->normal_stiffness(p.radius[i], p.radius[j]);
@@ -85,7 +85,7 @@ void System::sphere_stiffness(std::vector<double>& k_tran, std::vector<double>& 
       if ((p.x[j] - p.x[i]).squaredNorm() >= rs * rs) continue;
       const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
       if (law == nullptr) continue;
-      if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
+      if (!law->acts_between(p.body[i], p.body[j])) continue;
       const double kn = law->normal_stiffness(p.radius[i], p.radius[j]);
       const double ks = law->shear_stiffness(p.radius[i], p.radius[j]);
       const double kt = std::max(kn, ks);
@@ -210,7 +210,7 @@ SystemStats System::stats() const {
       if (r >= rs) continue;
       const LinearContactLaw* law = laws.contact(p.material[i], p.material[j]);
       if (law == nullptr) continue;
-      if (!law->same_body && p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
+      if (!law->acts_between(p.body[i], p.body[j])) continue;
       ++counts[1];
       const double kn = law->normal_stiffness(p.radius[i], p.radius[j]);
       const double ks = law->shear_stiffness(p.radius[i], p.radius[j]);

@@ -192,7 +192,7 @@ void section_section(const RunContext& run, const SnapshotFrame& last, ReportSin
     const Particles& s = last.spheres;
     const LinearContactLaw* law = run.law(s.material[i], s.material[j]);
     if (law == nullptr) return 0.0;
-    if (!law->same_body && s.body[i] >= 0 && s.body[i] == s.body[j]) return 0.0;
+    if (!law->acts_between(s.body[i], s.body[j])) return 0.0;
     return law->normal_stiffness(s.radius[i], s.radius[j]);
   };
   const ForceChains c = force_chains(last, yc, half, kn);
