@@ -89,11 +89,12 @@ def main():
     out = []
     for n in range(cycles):
         m = index == n
-        if m.sum() < 2:
+        samples = int(m.sum())
+        if samples < 2:
             continue
         # Eight coefficients need twice as many samples to mean anything; with fewer a cycle
         # keeps its raw range and settlement, and its fitted peaks are left blank.
-        lo, hi, res = fit_peaks(phase[m] - n, stress[m]) if m.sum() >= 16 else (math.nan,) * 3
+        lo, hi, res = fit_peaks(phase[m] - n, stress[m]) if samples >= 16 else (math.nan,) * 3
         out.append((n + 1, lo, hi, np.percentile(stress[m], 2), np.percentile(stress[m], 98), res,
                     settlement.get(n + 1, float("nan"))))
     shown = {int(c) for c in args.cycles.split(",")}

@@ -123,15 +123,7 @@ class CycleEnvelopeTest(unittest.TestCase):
                           "b": [row(k) for k in range(130, cycles * rows_per_cycle + 1)]})
 
             def table(dirs, extra):
-                out = io.StringIO()
-                argv = sys.argv
-                sys.argv = ["cycle_envelope.py"] + [str(tmp / d) for d in dirs] + ["--cycles", "1,2,3"] + extra
-                try:
-                    with contextlib.redirect_stdout(out):
-                        cycle_envelope.main()
-                finally:
-                    sys.argv = argv
-                return out.getvalue().splitlines()[1:]
+                return self.envelope_lines([str(tmp / d) for d in dirs] + ["--cycles", "1,2,3"] + extra)[1:]
 
             whole = table(["whole"], ["--frequency", "50"])
             self.assertEqual(table(["a", "b"], ["--frequency", "50"]), whole)
