@@ -1,5 +1,6 @@
 // The regression suite and references files: YAML -> validated io::RegressSuite / io::References,
 // every problem an InputError naming the file, the key and the line.
+#include "io/geocell_log.hpp"
 #include "io/input_error.hpp"
 #include "io/number_text.hpp"
 #include "io/regress.hpp"
@@ -50,6 +51,11 @@ std::vector<std::string> file_columns(const spec::Scenario& sc, const std::strin
     out.push_back("porosity_mean");
     return out;
   }
+  if (file == "geocell.csv") {
+    std::vector<std::string> out = geocell_log_columns();
+    out.erase(std::find(out.begin(), out.end(), "stage"));
+    return out;
+  }
   std::vector<std::string> walls;
   for (const auto& w : sc.walls) walls.push_back(w.name);
   std::vector<std::string> out = timeseries_columns(walls, porosity);
@@ -73,10 +79,13 @@ RegressMetric read_metric(const MapReader& m, const YAML::Node& node, const spec
   r.line = node.Mark().is_null() ? 0 : node.Mark().line + 1;
   r.name = m.string("name");
   check_name(m, r.name);
-  const std::vector<std::string> files = {"timeseries.csv", "porosity.csv"};
+  const std::vector<std::string> files = {"timeseries.csv", "porosity.csv", "geocell.csv"};
   if (m.has("file")) r.file = files[m.choice("file", files)];
   if (r.file == "porosity.csv" && sc.output.porosity_spheres.empty())
     m.fail("file", "the scenario has no output.porosity_spheres, so its run writes no porosity.csv");
+  if (r.file == "geocell.csv" &&
+      std::none_of(sc.materials.begin(), sc.materials.end(), [](const spec::Material& mat) { return report::is_geocell_material(mat.name); }))
+    m.fail("file", "the scenario has no material named geocell*, so its run writes no geocell.csv");
   r.column = m.string("column");
   const std::vector<std::string> columns = file_columns(sc, r.file);
   if (std::find(columns.begin(), columns.end(), r.column) == columns.end())

@@ -35,13 +35,13 @@ void prepare_output_directory(const fs::path& dir, bool overwrite) {
   if (ec) throw std::runtime_error(dir.string() + ": cannot create output directory: " + ec.message());
 }
 
-namespace {
-
 std::FILE* open_for_writing(const fs::path& file) {
   std::FILE* f = std::fopen(file.string().c_str(), "w");
   if (f == nullptr) throw std::runtime_error(file.string() + ": cannot open for writing");
   return f;
 }
+
+namespace {
 
 std::string duration_text(double s) {
   if (!std::isfinite(s) || s < 0.0) return "?";
@@ -179,7 +179,12 @@ void RunOutput::run_started(const System& system) {
   const auto spheres = stats.spheres;
   spheres_ = static_cast<double>(spheres);
   const double critical = system.critical_timestep();
+  std::vector<std::string> material_names;
+  for (const auto& m : scenario_.materials) material_names.push_back(m.name);
+  geocell_ = geocell_material_flags(material_names);
+  if (std::none_of(geocell_.begin(), geocell_.end(), [](bool g) { return g; })) geocell_.clear();
   if (!root_) return;
+  if (!geocell_.empty()) geocell_log_ = std::make_unique<GeocellLog>(dir_ / "geocell.csv");
   const auto& spheres_measured = scenario_.output.porosity_spheres;
   series_ = std::make_unique<TimeSeriesWriter>(dir_ / "timeseries.csv", system, spheres_measured.size());
   if (!spheres_measured.empty()) {
@@ -310,6 +315,16 @@ void RunOutput::stage_finished(const System& system, const StageProgress& progre
     if (!quiet_)
       std::printf("porosity after stage '%s': %.4f (%zu spheres, %.4f to %.4f)\n", progress.stage->name.c_str(), mean,
                   porosity.size(), lo, hi);
+  }
+  if (!geocell_.empty()) {
+    const report::GeocellStrain g = live_geocell_strain(system, geocell_);  // collective
+    if (root_) {
+      geocell_log_->write(progress.stage->name, system.step, system.time, g);
+      if (!quiet_)
+        std::printf("geocell after stage '%s': mean tensile strain %.3f %% (%lld of %lld intact bonds), %lld bonds broken\n",
+                    progress.stage->name.c_str(), 100.0 * g.mean_tensile_strain, static_cast<long long>(g.in_tension),
+                    static_cast<long long>(g.bonds_intact), static_cast<long long>(g.bonds_broken));
+    }
   }
   if (!root_ || quiet_) return;
   const double elapsed = std::chrono::duration<double>(Clock::now() - stage_start_).count();

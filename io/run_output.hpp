@@ -3,6 +3,7 @@
 // rate and ETA, and the closing performance summary.
 
 #include "engine/scenario/runner.hpp"
+#include "io/geocell_log.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,9 @@ namespace ballast::io {
 /// Creates `dir` for a new run. A directory that already holds files is refused (naming them)
 /// unless `overwrite` is set, so no earlier result is lost without asking.
 void prepare_output_directory(const std::filesystem::path& dir, bool overwrite);
+
+/// Opens a run file for writing (runtime_error naming it when it cannot).
+std::FILE* open_for_writing(const std::filesystem::path& file);
 
 /// The time-series header: fixed columns, ten per wall (force, displacement, velocity, stress),
 /// then one per porosity sphere and their mean.
@@ -93,6 +97,8 @@ class RunOutput final : public RunObserver {
   std::unique_ptr<TimeSeriesWriter> series_;
   std::unique_ptr<BreakLogWriter> breaks_;
   std::FILE* porosity_log_ = nullptr;  ///< porosity.csv: one row per stage end (rank 0)
+  std::vector<bool> geocell_;           ///< per material; empty when the scenario has no geocell
+  std::unique_ptr<GeocellLog> geocell_log_;  ///< geocell.csv: one row per stage end (rank 0)
   Clock::time_point run_start_, stage_start_, last_progress_;
   std::int64_t run_start_step_ = 0;
   std::int64_t run_start_rebuilds_ = 0;  // a restart's count includes the original run's

@@ -6,6 +6,14 @@
 
 namespace ballast::io::report {
 
+bool is_geocell_material(const std::string& name) { return name.rfind("geocell", 0) == 0; }
+
+double bond_normal_strain(const BondSection& s, const BondState& st, double r1, double r2) {
+  const double stiffness = s.kn * s.area();
+  const double un = st.un != 0.0 ? st.un : (stiffness > 0.0 ? st.fn / stiffness : 0.0);
+  return un / (r1 + r2);
+}
+
 GeocellStrain geocell_strain(const Particles& p, const BondStore& bonds, const std::vector<bool>& geocell) {
   GeocellStrain g;
   const std::size_t n = p.n_owned;
@@ -35,11 +43,7 @@ GeocellStrain geocell_strain(const Particles& p, const BondStore& bonds, const s
       continue;
     }
     ++g.bonds_intact;
-    const BondSection& s = bonds.section[k];
-    const BondState& st = bonds.state[k];
-    const double stiffness = s.kn * s.area();
-    const double un = st.un != 0.0 ? st.un : (stiffness > 0.0 ? st.fn / stiffness : 0.0);
-    const double strain = un / (p.radius[ui] + p.radius[uj]);
+    const double strain = bond_normal_strain(bonds.section[k], bonds.state[k], p.radius[ui], p.radius[uj]);
     sum += strain;
     if (strain > 0.0) {
       ++g.in_tension;

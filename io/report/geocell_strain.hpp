@@ -8,6 +8,7 @@
 #include "engine/core/particles.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ballast::io::report {
@@ -22,6 +23,13 @@ struct GeocellStrain {
   double max_strain = 0.0;
   std::vector<Vec3> ruptures;         ///< centres of broken geocell bonds (at failure if logged)
 };
+
+/// True for a geocell's material as the report and the run's geocell.csv find it by default: a
+/// name that starts with "geocell".
+bool is_geocell_material(const std::string& name);
+
+/// The normal strain of an intact bond between spheres of radii r1 and r2 (tension positive).
+double bond_normal_strain(const BondSection& section, const BondState& state, double r1, double r2);
 
 /// Bonds whose two spheres both have a material with `geocell[material]` true.
 GeocellStrain geocell_strain(const Particles& spheres, const BondStore& bonds, const std::vector<bool>& geocell);

@@ -1,6 +1,7 @@
 #include "io/report/run_context.hpp"
 
 #include "engine/scenario/builder.hpp"
+#include "io/report/geocell_strain.hpp"
 #include "io/scenario_yaml.hpp"
 
 #include <algorithm>
@@ -125,7 +126,7 @@ RunContext read_run(const ReportOptions& o) {
   bool any = false;
   for (std::size_t k = 0; k < nm; ++k) {
     const std::string& name = sc.materials[k].name;
-    c.geocell[k] = o.geocell_material.empty() ? name.rfind("geocell", 0) == 0 : name == o.geocell_material;
+    c.geocell[k] = o.geocell_material.empty() ? is_geocell_material(name) : name == o.geocell_material;
     any = any || c.geocell[k];
   }
   if (!o.geocell_material.empty() && !any)

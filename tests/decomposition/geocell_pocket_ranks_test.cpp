@@ -2,12 +2,14 @@
 // at the position the generator gives it, and as many bonds as the serial system installs.
 #include "decomposition/mpi_halo.hpp"
 #include "engine/scenario/builder.hpp"
+#include "io/geocell_log.hpp"
 #include "tests/decomposition/gather.hpp"
 #include "tests/decomposition/mpi_expect.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace ballast::mpi {
@@ -85,6 +87,38 @@ TEST(GeocellPocketRanks, EverySphereOnceAndTheSerialBonds) {
     for (int c = 0; c < 3; ++c) same = same && all[k].x[c] == serial.particles.x[i][c];
   }
   EXPECT_ALL_RANKS(same);
+}
+
+// Every sphere moving away from the pocket's centre at 200 /s stretches every bond, and some
+// spheres change rank on the way: geocell.csv's strain, reduced over the ranks, is the serial one.
+TEST(GeocellPocketRanks, TheStrainOfAStretchedPocketIsTheSerialOne) {
+  const Vec3 center = small_pocket().center;
+  auto stretch = [&](System& s) {
+    s.settings.dt = 1e-7;
+    s.install_bonds();
+    for (std::size_t i = 0; i < s.particles.n_owned; ++i) s.particles.v[i] = 200.0 * (s.particles.x[i] - center);
+    s.run(50);
+  };
+  System serial;
+  build_system(scenario(), serial);
+  stretch(serial);
+  MpiHalo halo(MPI_COMM_WORLD);
+  System sys;
+  build_system(scenario(), sys);
+  sys.set_halo(&halo);
+  stretch(sys);
+
+  const std::vector<bool> geocell = {true, true};
+  const io::report::GeocellStrain want = io::live_geocell_strain(serial, geocell);
+  const io::report::GeocellStrain got = io::live_geocell_strain(sys, geocell);
+  EXPECT_ALL_RANKS(want.bonds_intact > 1000 && want.bonds_broken == 0);
+  EXPECT_ALL_RANKS(want.in_tension == want.bonds_intact);
+  EXPECT_ALL_RANKS(want.mean_tensile_strain > 1e-4);
+  EXPECT_ALL_RANKS(got.spheres == want.spheres);
+  EXPECT_ALL_RANKS(got.bonds_intact == want.bonds_intact && got.bonds_broken == want.bonds_broken);
+  EXPECT_ALL_RANKS(got.in_tension == want.in_tension);
+  EXPECT_ALL_RANKS(std::abs(got.mean_tensile_strain - want.mean_tensile_strain) <= 1e-9 * want.mean_tensile_strain);
+  EXPECT_ALL_RANKS(std::abs(got.max_strain - want.max_strain) <= 1e-9 * want.max_strain);
 }
 
 }  // namespace

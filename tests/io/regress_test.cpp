@@ -229,6 +229,41 @@ TEST_F(Regress, BadSuitesNameKeyAndLine) {
   EXPECT_NE(msg.find("refs"), std::string::npos) << msg;
 }
 
+TEST_F(Regress, GeocellMetricsNeedAGeocellMaterial) {
+  // The tiny scenario has no material named geocell*, so its run writes no geocell.csv.
+  std::string msg = suite_error("file: porosity.csv, column: porosity_mean", "file: geocell.csv, column: mean_tensile_strain");
+  EXPECT_NE(msg.find("cases[0].metrics[3].file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("geocell*"), std::string::npos) << msg;
+
+  // With one, the metric reads geocell.csv's rows of a stage like those of porosity.csv.
+  std::string cell = scenario_text;
+  for (auto at = cell.find("rock"); at != std::string::npos; at = cell.find("rock", at)) cell.replace(at, 4, "geocell_hdpe");
+  std::ofstream(dir_ / "cell.yaml") << cell;
+  const std::string geocell_suite = R"(cases:
+  - name: cell
+    scenario: cell.yaml
+    metrics:
+      - {name: strain, file: geocell.csv, column: mean_tensile_strain, stage: push, at: last, scale: 100.0,
+         tolerance: {absolute: 0.05}}
+references: refs.yaml
+)";
+  const RegressSuite suite = parse_regress_suite(geocell_suite, suite_file());
+  ASSERT_EQ(suite.cases.at(0).metrics.size(), 1u);
+  const RegressMetric& m = suite.cases[0].metrics[0];
+  EXPECT_EQ(m.definition(), "geocell.csv mean_tensile_strain stage push at last scale 100");
+  std::ofstream(dir_ / "geocell.csv") << "stage,step,time,spheres,bonds_intact,bonds_broken,in_tension,mean_tensile_strain,mean_strain,max_strain\n"
+                                         "pour,10,1,5,4,0,2,0.001,0.0002,0.003\npush,20,2,5,3,1,3,0.0045,0.004,0.008\n";
+  EXPECT_DOUBLE_EQ(extract_metric(read_csv((dir_ / "geocell.csv").string()), m), 0.45);
+  try {
+    std::string typo = geocell_suite;
+    typo.replace(typo.find("mean_tensile_strain"), 19, "mean_tensil_strain");
+    parse_regress_suite(typo, suite_file());
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'mean_tensile_strain'"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(Regress, MissingReferenceSaysHowToMakeIt) {
   const Reducer world;
   try {
