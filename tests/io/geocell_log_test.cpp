@@ -3,11 +3,9 @@
 // geocell), run through RunOutput; the strain of the wall bond is v t / (R1 + R2).
 #include "io/geocell_log.hpp"
 
-#include "engine/scenario/builder.hpp"
-#include "engine/scenario/runner.hpp"
 #include "io/measured_data.hpp"
-#include "io/run_output.hpp"
 #include "io/scenario_yaml.hpp"
+#include "tests/io/serial_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -100,13 +98,7 @@ TEST(GeocellLog, StrainOfThePulledWallBondAndTheBrokenJunction) {
   fs::create_directories(dir);
   const spec::Scenario sc = parse_scenario(scenario_text, "geocell_log.yaml", {});
   System sys;
-  build_system(sc, sys);
-  ScenarioRunner runner(sc, sys);
-  runner.prepare();
-  {
-    RunOutput output(sc, dir, true);
-    runner.run(output);
-  }
+  test::run_with_output(sc, dir, sys);
   const CsvTable t = read_csv((dir / "geocell.csv").string());
   EXPECT_EQ(t.columns, geocell_log_columns());
   ASSERT_EQ(t.rows.size(), 2u);  // one row per stage end
@@ -150,13 +142,7 @@ TEST(GeocellLog, ARunWithoutAGeocellWritesNoFile) {
   }
   const spec::Scenario sc = parse_scenario(text, "no_geocell.yaml", {});
   System sys;
-  build_system(sc, sys);
-  ScenarioRunner runner(sc, sys);
-  runner.prepare();
-  {
-    RunOutput output(sc, dir, true);
-    runner.run(output);
-  }
+  test::run_with_output(sc, dir, sys);
   EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
   EXPECT_FALSE(fs::exists(dir / "geocell.csv"));
   fs::remove_all(dir);

@@ -9,6 +9,7 @@
 #include "io/run_output.hpp"
 #include "io/scenario_yaml.hpp"
 #include "io/snapshot.hpp"
+#include "tests/io/serial_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -152,13 +153,7 @@ TEST(StageParticles, BodiesTableListsTheClustersOfEveryStage) {
   prepare_output_directory(dir, true);
   const spec::Scenario sc = parse_scenario(scenario(add_stage), "staged.yaml");
   System sys;
-  build_system(sc, sys);
-  ScenarioRunner runner(sc, sys);
-  runner.prepare();
-  {
-    RunOutput output(sc, dir, true);
-    runner.run(output);
-  }
+  test::run_with_output(sc, dir, sys);
   // 6 clusters from the start (templates 1 and 2), 4 from the stage (template 3); pebbles have no body.
   const std::vector<BodyRecord> bodies = read_body_table(dir / "bodies.csv");
   ASSERT_EQ(bodies.size(), 10u);
