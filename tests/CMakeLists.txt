@@ -58,7 +58,7 @@ if(mpi_tests)
 endif()
 
 # The chamber regression suite's CI case at 2 ranks against its stored references (the nightly
-# `reduced` case is run by hand: scenarios/chamber/README.md, "Regression suite").
+# `reduced` and `reduced_geocell` cases are run by hand: scenarios/chamber/README.md, "Regression suite").
 if(DEFINED mpi_launch)
   add_test(NAME io.regress_tiny
            COMMAND ${mpi_launch} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:ballast> regress

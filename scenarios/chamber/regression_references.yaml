@@ -29,3 +29,17 @@ cases:
       - {name: cyclic_mm, value: 0.39842249999999524, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
       - {name: porosity_end, value: 0.42289491000000001, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
       - {name: bonds_broken, value: 0, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
+  - name: reduced_geocell
+    commit: "fe31a75"
+    date: "2026-12-24T08:58:15Z"
+    ranks: 2
+    scenario_hash: "3eb67c5083ec8d39"
+    metrics:
+      - {name: porosity_settled, value: 0.42410613000000003, definition: "porosity.csv porosity_mean stage settle at last scale 1"}
+      - {name: sleeper_seated_mm, value: 180.7036578, definition: "timeseries.csv sleeper_dz stage seat at last scale -1000"}
+      - {name: geocell_broken_filled, value: 167, definition: "geocell.csv bonds_broken stage preload at last scale 1"}
+      - {name: geocell_strain_filled_pct, value: 0.75608725811235844, definition: "geocell.csv mean_tensile_strain stage preload at last scale 100"}
+      - {name: cyclic_mm, value: 5.2653061999999862, definition: "timeseries.csv sleeper_dz stage cyclic at last minus stage_start scale -1000"}
+      - {name: geocell_strain_cycled_pct, value: 0.80271327404313875, definition: "geocell.csv mean_tensile_strain stage cyclic at last scale 100"}
+      - {name: porosity_end, value: 0.42271046000000001, definition: "porosity.csv porosity_mean stage cyclic at last scale 1"}
+      - {name: bonds_broken, value: 168, definition: "timeseries.csv bonds_broken stage * at last scale 1"}
