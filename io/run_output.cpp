@@ -115,6 +115,8 @@ void TimeSeriesWriter::write(const System& system, const StageProgress& progress
 
 BreakLogWriter::BreakLogWriter(const fs::path& file) : out_(open_for_writing(file)) {
   std::fprintf(out_, "time,step,x,y,z,mode,sigma,tau,bond_radius,id_a,id_b,body,body_load\n");
+  // A run killed before its first break (the end of a sitting) still leaves a readable log.
+  std::fflush(out_);
 }
 
 BreakLogWriter::~BreakLogWriter() {

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
 namespace ballast::io {
 namespace {
 
@@ -20,6 +25,20 @@ TEST(StageSecondsLeft, UnknownUntilSomeProgressIsMade) {
   EXPECT_LT(stage_seconds_left(0.0, 0.0, 0.0), 0.0);
   EXPECT_LT(stage_seconds_left(10.0, 0.3, 0.3), 0.0);
   EXPECT_LT(stage_seconds_left(10.0, 0.0, -1.0), 0.0);
+}
+
+// A run killed before its first break never closes its log: the header must be on disk already.
+TEST(BreakLogWriter, TheHeaderIsOnDiskBeforeTheFirstBreak) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("ballast_breaks_" + std::to_string(::getpid()) + ".csv");
+  {
+    const BreakLogWriter log(file);
+    std::ifstream in(file);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("time,step,x,y,z,mode,", 0), 0u) << header;
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace
