@@ -14,6 +14,14 @@ std::vector<bool> geocell_material_flags(const std::vector<std::string>& materia
   return out;
 }
 
+std::vector<bool> scenario_geocell_flags(const spec::Scenario& scenario) {
+  std::vector<std::string> names;
+  for (const auto& m : scenario.materials) names.push_back(m.name);
+  std::vector<bool> flags = geocell_material_flags(names);
+  if (std::none_of(flags.begin(), flags.end(), [](bool g) { return g; })) flags.clear();
+  return flags;
+}
+
 report::GeocellStrain live_geocell_strain(const System& system, const std::vector<bool>& geocell) {
   const Particles& p = system.particles;
   const BondStore& bonds = system.bonds;

@@ -3,6 +3,7 @@
 // geocell's mean tensile strain). It is reduced over the ranks from the live bonds, so a run needs
 // no snapshot for it and the regression suite can check it like the porosity.
 
+#include "engine/scenario/spec.hpp"
 #include "engine/system/system.hpp"
 #include "io/report/geocell_strain.hpp"
 
@@ -15,6 +16,10 @@ namespace ballast::io {
 
 /// geocell[m] for each material of the scenario (report::is_geocell_material of its name).
 std::vector<bool> geocell_material_flags(const std::vector<std::string>& material_names);
+
+/// The flags of the scenario's materials, or empty when none is a geocell's: its run then writes
+/// no geocell.csv.
+std::vector<bool> scenario_geocell_flags(const spec::Scenario& scenario);
 
 /// The geocell's strain now, over all ranks (collective): the bonds whose two spheres both have a
 /// geocell material, each counted once, on the rank that owns its first sphere. `ruptures` stays

@@ -83,8 +83,7 @@ RegressMetric read_metric(const MapReader& m, const YAML::Node& node, const spec
   if (m.has("file")) r.file = files[m.choice("file", files)];
   if (r.file == "porosity.csv" && sc.output.porosity_spheres.empty())
     m.fail("file", "the scenario has no output.porosity_spheres, so its run writes no porosity.csv");
-  if (r.file == "geocell.csv" &&
-      std::none_of(sc.materials.begin(), sc.materials.end(), [](const spec::Material& mat) { return report::is_geocell_material(mat.name); }))
+  if (r.file == "geocell.csv" && scenario_geocell_flags(sc).empty())
     m.fail("file", "the scenario has no material named geocell*, so its run writes no geocell.csv");
   r.column = m.string("column");
   const std::vector<std::string> columns = file_columns(sc, r.file);

@@ -181,10 +181,7 @@ void RunOutput::run_started(const System& system) {
   const auto spheres = stats.spheres;
   spheres_ = static_cast<double>(spheres);
   const double critical = system.critical_timestep();
-  std::vector<std::string> material_names;
-  for (const auto& m : scenario_.materials) material_names.push_back(m.name);
-  geocell_ = geocell_material_flags(material_names);
-  if (std::none_of(geocell_.begin(), geocell_.end(), [](bool g) { return g; })) geocell_.clear();
+  geocell_ = scenario_geocell_flags(scenario_);
   if (!root_) return;
   if (!geocell_.empty()) geocell_log_ = std::make_unique<GeocellLog>(dir_ / "geocell.csv");
   const auto& spheres_measured = scenario_.output.porosity_spheres;
