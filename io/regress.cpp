@@ -46,12 +46,12 @@ std::string command_line_output(const std::string& command) {
 }
 
 /// The commit of the suite's working tree (with "-dirty" for uncommitted changes to tracked
-/// files), or the configure-time revision when git cannot say.
+/// files), or the revision the binary was built from when git cannot say.
 std::string current_commit(const std::string& suite_file) {
   const std::string dir = fs::absolute(suite_file).parent_path().string();
   const std::string git = "git -C '" + dir + "' ";
   std::string commit = command_line_output(git + "rev-parse --short=12 HEAD 2>/dev/null");
-  if (commit.empty()) return std::string(BALLAST_GIT_REVISION) + " (configure time)";
+  if (commit.empty()) return std::string(BALLAST_GIT_REVISION) + " (build time)";
   if (!command_line_output(git + "status --porcelain --untracked-files=no 2>/dev/null").empty()) commit += "-dirty";
   return commit;
 }

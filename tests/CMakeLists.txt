@@ -38,6 +38,11 @@ add_test(NAME install.find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install.find_package PROPERTIES LABELS slow TIMEOUT 600)
 
+# The provenance header follows the commit at every build (cmake/BallastRevision.cmake).
+add_test(NAME cmake.build_revision
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_revision.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cmake.build_revision PROPERTIES LABELS unit TIMEOUT 60)
+
 # MPI tests: one executable with an MPI-aware main, run under mpirun at 1 and 2 ranks (written to
 # pass at any rank count; assertions are reduced over ranks so a failure on one fails all).
 file(GLOB_RECURSE mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/decomposition/*_test.cpp)
