@@ -335,14 +335,16 @@ void RunOutput::stage_finished(const System& system, const StageProgress& progre
 void RunOutput::run_finished(const System& system) {
   write_breaks(system);
   if (!root_) return;
-  const double elapsed = std::chrono::duration<double>(Clock::now() - run_start_).count();
-  const auto steps = static_cast<double>(system.step - run_start_step_);
-  const double n = spheres_;
-  std::printf("performance: %.0f spheres x %.0f steps in %.2f s = %.4g particle-steps/s on %d rank(s); %lld rebuilds; "
-              "rank 0: %s\n",
-              n, steps, elapsed, elapsed > 0.0 ? n * steps / elapsed : 0.0, system.reducer().size(),
-              static_cast<long long>(system.rebuild_count() - run_start_rebuilds_),
-              system.timers.summary().c_str());
+  if (!quiet_) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - run_start_).count();
+    const auto steps = static_cast<double>(system.step - run_start_step_);
+    const double n = spheres_;
+    std::printf("performance: %.0f spheres x %.0f steps in %.2f s = %.4g particle-steps/s on %d rank(s); %lld rebuilds; "
+                "rank 0: %s\n",
+                n, steps, elapsed, elapsed > 0.0 ? n * steps / elapsed : 0.0, system.reducer().size(),
+                static_cast<long long>(system.rebuild_count() - run_start_rebuilds_), system.timers.summary().c_str());
+  }
+  // Lost spheres change the result, so they are reported even by a quiet run.
   if (system.lost_spheres() > 0)
     std::printf("lost: %lld spheres left the domain and were deleted, with %lld bonds (domain.delete_outside)\n",
                 static_cast<long long>(system.lost_spheres()), static_cast<long long>(system.lost_bonds()));

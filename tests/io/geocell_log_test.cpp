@@ -148,5 +148,22 @@ TEST(GeocellLog, ARunWithoutAGeocellWritesNoFile) {
   fs::remove_all(dir);
 }
 
+// The regression suite runs its cases quietly: a quiet RunOutput (here with a geocell, whose
+// stage lines a loud run prints) writes its files and prints nothing.
+TEST(RunOutputQuiet, WritesItsFilesAndPrintsNothing) {
+  const fs::path dir = fs::temp_directory_path() / ("ballast_quiet_run_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const spec::Scenario sc = parse_scenario(scenario_text, "quiet.yaml", {});
+  System sys;
+  testing::internal::CaptureStdout();
+  test::run_with_output(sc, dir, sys);
+  const std::string printed = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(printed, "");
+  EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(dir / "geocell.csv"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ballast::io
