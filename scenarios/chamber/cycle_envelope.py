@@ -2,7 +2,7 @@
 """Per-cycle stress envelope, settlement and sleeper speed of a cyclic chamber run.
 
 usage: cycle_envelope.py RUN_DIR [RUN_DIR...] [--wall sleeper] [--area A] [--stage cyclic]
-                         [--cycles 1,10,100] [--frequency F]
+                         [--cycles 1,10,100] [--frequency F] [--plot settlement.png]
 
 Reads RUN_DIR/timeseries.csv (the wall's force, displacement and velocity columns) and
 RUN_DIR/measure.csv (`measure: test: cyclic`, the permanent settlement per cycle), whose cycle
@@ -40,6 +40,27 @@ def fit_peaks(phase, stress):
     return float(y.min()), float(y.max()), residual
 
 
+def plot_settlement(out, title, path):
+    """Permanent settlement against N on a log axis, as the seed's Fig. 22 shows it."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    n = [o[0] for o in out if not math.isnan(o[6])]
+    s = [o[6] for o in out if not math.isnan(o[6])]
+    fig, ax = plt.subplots(figsize=(6.0, 4.2))
+    ax.plot(n, s, linewidth=1.2)
+    ax.set_xscale("log")
+    ax.set_xlabel("number of cycles N")
+    ax.set_ylabel("permanent settlement (mm)")
+    ax.set_title(title, fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dir", nargs="+", help="the run, or its pieces in order")
@@ -48,6 +69,7 @@ def main():
     ap.add_argument("--stage", default="cyclic")
     ap.add_argument("--cycles", default="1,5,10,20,50,100,200,500,1000")
     ap.add_argument("--frequency", type=float, help="Hz; needed without measure.csv")
+    ap.add_argument("--plot", metavar="PNG", help="also plot the settlement against N on a log axis")
     args = ap.parse_args()
     rows = []
     for piece in args.run_dir:
@@ -72,7 +94,9 @@ def main():
         dz = np.array([float(r[f"{args.wall}_dz"]) for r in rows])
         # As the measure does: at the load minimum of cycle n, phase n - 1/4 (the first row there).
         at_minimum = np.floor((t - t[0] + dt_row) / period + 0.25 + 1e-9).astype(int)
-        settlement = {int(n): 1e3 * (dz[0] - dz[np.flatnonzero(at_minimum == n)[0]]) for n in range(1, cycles + 1)}
+        # The rows are in time order, so each cycle's first row at its minimum is a first occurrence.
+        minima, first_row = np.unique(at_minimum, return_index=True)
+        settlement = {int(n): 1e3 * (dz[0] - dz[i]) for n, i in zip(minima, first_row) if 1 <= n <= cycles}
     elif len(args.run_dir) > 1:
         raise SystemExit(f"{name}: a run in pieces needs --frequency (each piece's measure.csv starts at its restart)")
     else:
@@ -87,9 +111,11 @@ def main():
     phase = (t - t[0] + dt_row) / period
     index = np.floor(phase + 1e-9).astype(int)
     out = []
+    # index is non-decreasing, so each cycle is one slice of the rows.
+    bounds = np.searchsorted(index, np.arange(cycles + 1), side="left")
     for n in range(cycles):
-        m = index == n
-        samples = int(m.sum())
+        m = slice(bounds[n], bounds[n + 1])
+        samples = bounds[n + 1] - bounds[n]
         if samples < 2:
             continue
         # Eight coefficients need twice as many samples to mean anything; with fewer a cycle
@@ -97,6 +123,8 @@ def main():
         lo, hi, res = fit_peaks(phase[m] - n, stress[m]) if samples >= 16 else (math.nan,) * 3
         out.append((n + 1, lo, hi, np.percentile(stress[m], 2), np.percentile(stress[m], 98), res,
                     settlement.get(n + 1, float("nan"))))
+    if args.plot:
+        plot_settlement(out, name, args.plot)
     shown = {int(c) for c in args.cycles.split(",")}
     print(f"{name}: {cycles} cycles, period {period:.6g} s")
     print("   N  fitted peaks (kPa)   raw 2-98 % (kPa)   fit rms (kPa)  settlement (mm)")

@@ -82,6 +82,13 @@ class CycleEnvelopeTest(unittest.TestCase):
                 self.assertAlmostEqual(float(second[-1]), 2.0)  # settlement, mm
                 self.assertIn("3 cycles, period 0.02 s", lines[0])
 
+    def test_the_settlement_plot_is_written(self):
+        with tempfile.TemporaryDirectory() as run:
+            run = pathlib.Path(run)
+            self.write_run(run, rows_per_cycle=100)
+            self.envelope_lines([str(run), "--plot", str(run / "settlement.png")])
+            self.assertEqual((run / "settlement.png").read_bytes()[:8], b"\x89PNG\r\n\x1a\n")
+
     def test_a_sparsely_sampled_run_keeps_its_settlement_and_leaves_the_fit_blank(self):
         # 10 rows a cycle (output.timeseries_every = 133 at 1,333 steps a cycle) are too few for
         # the eight coefficients of the fit; the settlement and the raw range still come out.
