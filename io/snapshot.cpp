@@ -1,5 +1,6 @@
 #include "io/snapshot.hpp"
 
+#include "engine/scenario/measure.hpp"
 #include "io/build_info.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/scenario_branch.hpp"
@@ -98,7 +99,9 @@ fs::path write_snapshot(const System& system, const spec::Scenario& scenario, co
   f.attribute("format_version", snapshot_format_version);
   f.attribute("step", system.step);
   f.attribute("time", system.time);
-  f.attribute("cycle", std::int64_t{0});
+  const StageProgress none;
+  const StageProgress& p = progress != nullptr ? *progress : none;
+  f.attribute("cycle", cycles_completed(scenario, p, system.time));
   f.attribute("rank", std::int64_t{rank});
   f.attribute("ranks", std::int64_t{red.size()});
   f.attribute("units", std::string("SI"));
@@ -122,8 +125,6 @@ fs::path write_snapshot(const System& system, const spec::Scenario& scenario, co
   f.attribute("energy_local_damping", system.energy.local_damping);
   f.attribute("energy_wall_work", system.energy.wall_work);
   f.attribute("energy_bond_released", system.energy.bond_released);
-  const StageProgress none;
-  const StageProgress& p = progress != nullptr ? *progress : none;
   f.attribute("stage_index", static_cast<std::int64_t>(p.index));
   f.attribute("stage_steps", p.steps);
   f.attribute("stage_start_time", p.start_time);

@@ -199,6 +199,17 @@ double SpecimenProbe::separation(const System& system) const {
   return a_lo >= b_hi ? a_lo - b_hi : b_lo - a_hi;
 }
 
+std::int64_t cycles_completed(const spec::Measure& measure, double time, double stage_start) {
+  return static_cast<std::int64_t>(std::floor((time - stage_start) * measure.frequency + 0.25 + 1e-9));
+}
+
+std::int64_t cycles_completed(const spec::Scenario& scenario, const StageProgress& progress, double time) {
+  const std::optional<spec::Measure>& m = scenario.measure;
+  if (!m || m->test != spec::Measure::Test::cyclic || progress.stage == nullptr || progress.stage->name != m->stage)
+    return 0;
+  return std::max<std::int64_t>(0, cycles_completed(*m, time, progress.start_time));
+}
+
 void SpecimenProbe::stage_started(const System& system, const StageProgress& progress) {
   recording_ = progress.stage->name == measure_.stage;
   if (!recording_) return;
@@ -217,9 +228,8 @@ void SpecimenProbe::step_done(const System& system, const StageProgress& progres
   if (!recording_) return;
   std::int64_t cycle = 0;
   if (measure_.test == spec::Measure::Test::cyclic) {
-    // One point per cycle, at the load minimum of the servo target mean + A sin(2 pi f t) (t from
-    // the stage start): t = (k - 1/4) / f for cycle k. There the deformation is the permanent part.
-    cycle = static_cast<std::int64_t>(std::floor((system.time - progress.start_time) * measure_.frequency + 0.25 + 1e-9));
+    // One point per cycle, at its load minimum, where the deformation is the permanent part.
+    cycle = cycles_completed(measure_, system.time, progress.start_time);
     if (cycle <= last_cycle_) return;
     last_cycle_ = cycle;
   }

@@ -50,6 +50,15 @@ struct SpecimenResult {
 /// the strain interpolated linearly between recorded points.
 SpecimenResult analyse_curve(const spec::Measure& measure, const std::vector<CurvePoint>& curve);
 
+/// Cycles completed by `time` of the cyclic test `measure` whose stage started at `stage_start`.
+/// A cycle ends at its load minimum: the servo target is mean + A sin(2 pi f t), so cycle k ends
+/// at t = (k - 1/4) / f after the stage start.
+std::int64_t cycles_completed(const spec::Measure& measure, double time, double stage_start);
+
+/// The cycles completed of the scenario's cyclic test at `time` in the stage of `progress`: 0
+/// without a cyclic measure or outside its stage (what a snapshot records as its cycle).
+std::int64_t cycles_completed(const spec::Scenario& scenario, const StageProgress& progress, double time);
+
 /// Records the curve of `scenario.measure` while its stage runs. Collective: every rank must
 /// observe the run (the bond-break counts are summed over ranks when the stage ends).
 class SpecimenProbe final : public RunObserver {

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 namespace ballast::io {
 namespace {
@@ -299,6 +300,26 @@ TEST_F(SnapshotTest, RestartKeepsTheCycleServoState) {
   EXPECT_GT(state.walls[1].force.z(), 1.0) << "the platen must press the block for the comparison to mean anything";
   EXPECT_EQ(differences_after_resume(sc, system, at, reference), 0U) << "spheres whose position or velocity differ in any bit";
   EXPECT_EQ(system.walls[1].displacement(), final_walls_[1]);
+}
+
+TEST_F(SnapshotTest, ACyclicTestsSnapshotsRecordTheCyclesCompleted) {
+  // The squeeze stage starts at step 1 (dt = 1.1507e-6 s), so step n is (n - 1) f dt periods into
+  // it. A cycle ends at its load minimum, a quarter period before the whole period is over:
+  // at 1e4 Hz steps 100 and 200 are 1.14 and 2.29 periods in (cycles 1 and 2 done); at 1.6e4 Hz
+  // they are 1.82 periods in, past 1.75 (2 done), and 3.66 (3).
+  for (const auto& [frequency, at100, at200] : {std::tuple{"1.0e4", 1, 2}, std::tuple{"1.6e4", 2, 3}}) {
+    run(200, 100, true,
+        {"walls.1.point=[0, 0, 0.0753195]", "stages.1.wall_motion.bottom={type: fixed}",
+         std::string("stages.1.wall_motion.top={type: cycle_servo, direction: [0, 0, -1], target_force: 200, "
+                     "cyclic_amplitude: 150, cyclic_frequency: ") + frequency + ", travel_amplitude: 1.0e-7}",
+         std::string("measure={test: cyclic, stage: squeeze, force: [top], gauge: [bottom, top], area: 0.0064, "
+                     "frequency: ") + frequency + "}"});
+    const SnapshotHeader h100 = read_snapshot_header(snapshot_rank_file(snapshot_step_dir(dir_, 100), 0));
+    const SnapshotHeader h200 = read_snapshot_header(snapshot_rank_file(snapshot_step_dir(dir_, 200), 0));
+    EXPECT_NEAR(h100.time, 100 * 1.1507e-6, 1e-9) << "the step the comment's numbers assume";
+    EXPECT_EQ(h100.cycle, at100) << frequency << " Hz";
+    EXPECT_EQ(h200.cycle, at200) << frequency << " Hz";
+  }
 }
 
 TEST_F(SnapshotTest, BranchContinuesUnderAScenarioThatAgreesUpToTheSnapshotsStage) {

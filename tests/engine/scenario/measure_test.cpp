@@ -89,5 +89,31 @@ TEST(AnalyseCurve, MetricsAreNamedInAFixedOrder) {
   EXPECT_EQ(names[6].first, "point_load_index");
 }
 
+// Cycle k of a cyclic test ends at its load minimum, (k - 1/4) / f after the stage starts, and a
+// snapshot outside the measured stage (or of another test) records no cycles.
+TEST(CyclesCompleted, ACycleEndsAtItsLoadMinimumAndOnlyInTheMeasuredStage) {
+  spec::Scenario sc;
+  sc.measure.emplace();
+  sc.measure->test = spec::Measure::Test::cyclic;
+  sc.measure->stage = "cyclic";
+  sc.measure->frequency = 8.0;  // a period of 0.125 s; cycle k ends (k - 0.25) / 8 s in
+  spec::Stage cyclic, preload;
+  cyclic.name = "cyclic";
+  preload.name = "preload";
+  StageProgress p;
+  p.stage = &cyclic;
+  p.start_time = 2.0;
+  EXPECT_EQ(cycles_completed(sc, p, 2.0), 0);
+  EXPECT_EQ(cycles_completed(sc, p, 2.0 + 0.09), 0);     // 0.72 periods in
+  EXPECT_EQ(cycles_completed(sc, p, 2.0 + 0.0945), 1);   // 0.756: past the first load minimum
+  EXPECT_EQ(cycles_completed(sc, p, 2.0 + 2.45), 19);    // 19.6
+  EXPECT_EQ(cycles_completed(sc, p, 2.0 + 2.47), 20);    // 19.76
+  p.stage = &preload;
+  EXPECT_EQ(cycles_completed(sc, p, 2.0 + 2.47), 0);
+  p.stage = &cyclic;
+  sc.measure->test = spec::Measure::Test::compression;
+  EXPECT_EQ(cycles_completed(sc, p, 2.0 + 2.47), 0);
+}
+
 }  // namespace
 }  // namespace ballast
