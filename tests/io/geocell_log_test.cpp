@@ -87,15 +87,21 @@ double cell(const CsvTable& t, std::size_t row, const std::string& column) {
   return std::stod(t.rows.at(row).at(static_cast<std::size_t>(it - t.columns.begin())));
 }
 
+/// An empty directory for one test's run files, named after the test and this process.
+fs::path empty_run_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ballast_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 TEST(GeocellMaterialFlags, NamesThatStartWithGeocell) {
   EXPECT_EQ(geocell_material_flags({"geocell_wall", "ballast", "geocell", "my_geocell"}),
             (std::vector<bool>{true, false, true, false}));
 }
 
 TEST(GeocellLog, StrainOfThePulledWallBondAndTheBrokenJunction) {
-  const fs::path dir = fs::temp_directory_path() / ("ballast_geocell_log_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_run_dir("geocell_log");
   const spec::Scenario sc = parse_scenario(scenario_text, "geocell_log.yaml", {});
   System sys;
   test::run_with_output(sc, dir, sys);
@@ -132,9 +138,7 @@ TEST(GeocellLog, StrainOfThePulledWallBondAndTheBrokenJunction) {
 }
 
 TEST(GeocellLog, ARunWithoutAGeocellWritesNoFile) {
-  const fs::path dir = fs::temp_directory_path() / ("ballast_geocell_none_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_run_dir("geocell_none");
   std::string text = scenario_text;
   for (const std::string from : {"geocell_wall", "geocell_junction"}) {
     for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at))
@@ -151,9 +155,7 @@ TEST(GeocellLog, ARunWithoutAGeocellWritesNoFile) {
 // The regression suite runs its cases quietly: a quiet RunOutput (here with a geocell, whose
 // stage lines a loud run prints) writes its files and prints nothing.
 TEST(RunOutputQuiet, WritesItsFilesAndPrintsNothing) {
-  const fs::path dir = fs::temp_directory_path() / ("ballast_quiet_run_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_run_dir("quiet_run");
   const spec::Scenario sc = parse_scenario(scenario_text, "quiet.yaml", {});
   System sys;
   testing::internal::CaptureStdout();
